@@ -223,6 +223,7 @@ class _Session:
         row.update(fluid_diagnostics(state, v["rho0"]))
         row.update(self.walldiag.evaluate(state, group_frame(solver, self.geom, self.geom.frame_group)))
         row["collisions"] = solver.collision_count
+        row["particles_out"] = solver.particles_out  # fluid removed after leaving the domain (cumulative)
         row.update(self.probe_set.read(solver, state))  # probe columns in the user's order
         row.update(solver.step_diagnostics())  # method-specific (MPS: pressure-solve iterations, residual)
         self.rows.append(row)
@@ -240,7 +241,8 @@ class _Session:
         solver = self.solver
         self.manifest.update({"steps": solver.step_count, "simulated_time": solver.time,
                               "wall_seconds_step_loop": self.wall_before + self.wall,
-                              "collisions": solver.collision_count, "snapshots": self.snaps.count})
+                              "collisions": solver.collision_count, "snapshots": self.snaps.count,
+                              **self.particles_out()})
         write_json_atomic(self.out / "manifest.json", self.manifest)
 
     def write_checkpoint(self) -> Path:
@@ -316,8 +318,18 @@ class _Session:
                 bar.close()
         return status, message
 
+    def particles_out(self) -> dict:
+        n = self.solver.particles_out
+        return {"particles_out": n, "particles_out_fraction": n / max(self.solver.num_fluid_created, 1)}
+
     def _unstable_message(self, st) -> str:
         v = self.v
+        if st.reason == "parts_out":
+            n, total = self.solver.particles_out, self.solver.num_fluid_created
+            return (f"unstable at t = {st.t:.6g} s (step {st.step}): {n} fluid particle{'s' * (n != 1)} ({100 * st.value:.3g} % "
+                    f"of {total}) left the domain, above parts_out_max = {100 * v['parts_out_max']:g} %; the "
+                    f"last: particle id {st.particle} at (x, y) = ({st.x:.6g}, {st.y:.6g}). Last good "
+                    f"snapshot: snapshots/{self.snaps.count - 1:06d}.npz")
         what = {"nan": "a non-finite value (NaN/inf)",
                 "domain": "a particle left the domain",
                 "density": f"density error {st.value:+.3g} beyond ±{v['max_density_deviation']:g}",
@@ -340,6 +352,7 @@ class _Session:
             "status": status, "message": message,
             "phase_seconds": _add_phases(self.phase_before, solver.timers()),
             "collisions": solver.collision_count, "snapshots": self.snaps.count,
+            **self.particles_out(),
             "finished": _dt.datetime.now().isoformat(timespec="seconds"),
         })
         write_json_atomic(self.out / "manifest.json", self.manifest)

@@ -60,7 +60,7 @@ LIMITS = {
 }
 GAP_WET = 0.25            # fraction of the rows a wall must be wet in for its gap to count
 KE_FLOOR = 1e-5            # x M g H: kinetic energy below this is rest, whatever its growth
-DETECTORS = {"non-finite": "nan", "left the domain": "domain", "density error": "density",
+DETECTORS = {"non-finite": "nan", "above parts_out_max": "parts_out", "left the domain": "domain", "density error": "density",
              "pressure Poisson": "ppe"}
 RUN_DEFAULTS = {"vtk": False, "threads": 1}   # a map is many tiny runs: no VTU, one thread each
 

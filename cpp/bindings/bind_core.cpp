@@ -23,6 +23,26 @@ py::array_t<T> by_id(const std::vector<T>& a, const std::vector<std::size_t>& or
   return out;
 }
 
+/// Store index of every particle id, or -1 for a particle removed after leaving the domain.
+std::vector<std::int64_t> index_by_id(const Solver& s) {
+  const ParticleStore& st = s.store();
+  std::vector<std::int64_t> at(s.num_created(), -1);
+  for (std::size_t i = 0; i < st.size(); ++i) at[static_cast<std::size_t>(st.id[i])] = static_cast<std::int64_t>(i);
+  return at;
+}
+
+/// A per-particle array in id order over every particle the case created: the store's value, or
+/// `removed(k)` (k = index in RemovedParticles) for a particle removed after leaving the domain.
+template <class T, class R>
+py::array_t<T> full_by_id(const std::vector<T>& a, const std::vector<std::int64_t>& at,
+                          const std::vector<std::int64_t>& out_index, R&& removed) {
+  py::array_t<T> out(static_cast<py::ssize_t>(at.size()));
+  auto o = out.template mutable_unchecked<1>();
+  for (std::size_t k = 0; k < at.size(); ++k) o(k) = at[k] >= 0 ? a[static_cast<std::size_t>(at[k])]
+                                                                 : removed(static_cast<std::size_t>(out_index[k]));
+  return out;
+}
+
 template <class K>
 py::tuple eval_kernel(double h, py::array_t<double> r) {
   K k(h);
@@ -41,6 +61,7 @@ void register_core(py::module_& m) {
 #else
   m.attr("__git_commit__") = "unknown";
 #endif
+  m.attr("KIND_OUT") = 3;  // kind of a removed particle in Solver.state() (store kinds: 0 fluid, 1 wall, 2 dummy)
   m.def("set_num_threads", [](int n) { omp_set_num_threads(n); }, "Set the OpenMP thread count.");
   m.def("get_max_threads", []() { return omp_get_max_threads(); });
 
@@ -118,12 +139,32 @@ void register_core(py::module_& m) {
       .def("group_kinematics", &Solver::group_kinematics, py::arg("group"),
            "Kinematics of wall group `group` at the current time.")
       .def("wall_accelerations", [](const Solver& s) {
-            const ParticleStore& st = s.store();
-            std::vector<std::size_t> order(st.size());
-            for (std::size_t i = 0; i < st.size(); ++i) order[static_cast<std::size_t>(st.id[i])] = i;
+            const auto at = index_by_id(s);
+            const std::vector<std::int64_t> none(at.size(), 0);
             auto [ax, ay] = s.wall_acceleration_field();
-            return py::make_tuple(by_id(ax, order), by_id(ay, order));
-          }, "Prescribed acceleration (ax, ay) of every particle as the Adami wall uses it, by particle id.")
+            auto zero = [](std::size_t) { return 0.0; };
+            return py::make_tuple(full_by_id(ax, at, none, zero), full_by_id(ay, at, none, zero));
+          }, "Prescribed acceleration (ax, ay) of every particle as the Adami wall uses it, by particle id "
+             "(zero for fluid and removed particles).")
+      .def("set_parts_out_max", &Solver::set_parts_out_max, py::arg("fraction"),
+           "Remove fluid particles that leave the domain; stop when more than this share of the fluid left "
+           "(0 = stop at the first).")
+      .def_property_readonly("parts_out_max", &Solver::parts_out_max)
+      .def_property_readonly("particles_out", [](const Solver& s) { return s.removed_particles().size(); },
+                             "Fluid particles removed so far after leaving the domain.")
+      .def_property_readonly("num_created", &Solver::num_created, "Particles the case created.")
+      .def_property_readonly("num_fluid_created", &Solver::num_fluid_created)
+      .def("removed_particles", [](const Solver& s) {
+            const RemovedParticles& r = s.removed_particles();
+            py::dict d;
+            d["id"] = py::array_t<std::int64_t>(r.id.size(), r.id.data());
+            d["x"] = py::array_t<double>(r.x.size(), r.x.data());
+            d["y"] = py::array_t<double>(r.y.size(), r.y.data());
+            d["vx"] = py::array_t<double>(r.vx.size(), r.vx.data());
+            d["vy"] = py::array_t<double>(r.vy.size(), r.vy.data());
+            d["t"] = py::array_t<double>(r.t.size(), r.t.data());
+            return d;
+          }, "Removed fluid particles: id and position, velocity and time when they left the domain.")
       .def("advance", &Solver::advance, py::arg("t_target"), py::arg("max_steps"),
            py::call_guard<py::gil_scoped_release>())
       .def("interpolate_pressure", &Solver::interpolate_pressure)
@@ -156,18 +197,28 @@ void register_core(py::module_& m) {
             s.restore(state);
           }, py::arg("state"), "Load a state from checkpoint() into a solver built from the same case.")
       .def("state", [](const Solver& s) {
-            // arrays in particle-id order (the store itself is kept sorted by cell)
+            // arrays in particle-id order over every particle the case created (the store itself is
+            // kept sorted by cell); a particle removed after leaving the domain keeps its state of
+            // that moment with kind KIND_OUT and p = 0, so every array stays finite
             const ParticleStore& st = s.store();
-            std::vector<std::size_t> order(st.size());
-            for (std::size_t i = 0; i < st.size(); ++i) order[static_cast<std::size_t>(st.id[i])] = i;
+            const RemovedParticles& r = s.removed_particles();
+            const auto at = index_by_id(s);
+            std::vector<std::int64_t> out_index(at.size(), 0);
+            for (std::size_t k = 0; k < r.size(); ++k) out_index[static_cast<std::size_t>(r.id[k])] = static_cast<std::int64_t>(k);
+            auto of = [&](const std::vector<double>& v) { return [&v](std::size_t k) { return v[k]; }; };
             py::dict d;
-            d["x"] = by_id(st.x, order); d["y"] = by_id(st.y, order);
-            d["vx"] = by_id(st.vx, order); d["vy"] = by_id(st.vy, order);
-            d["rho"] = by_id(st.rho, order); d["p"] = by_id(st.p, order);
-            d["mass"] = by_id(st.mass, order); d["kind"] = by_id(st.kind, order);
-            d["group"] = by_id(st.group, order);
+            d["x"] = full_by_id(st.x, at, out_index, of(r.x));
+            d["y"] = full_by_id(st.y, at, out_index, of(r.y));
+            d["vx"] = full_by_id(st.vx, at, out_index, of(r.vx));
+            d["vy"] = full_by_id(st.vy, at, out_index, of(r.vy));
+            d["rho"] = full_by_id(st.rho, at, out_index, of(r.rho));
+            d["p"] = full_by_id(st.p, at, out_index, [](std::size_t) { return 0.0; });
+            d["mass"] = full_by_id(st.mass, at, out_index, of(r.mass));
+            d["kind"] = full_by_id(st.kind, at, out_index, [](std::size_t) { return std::uint8_t{3}; });
+            d["group"] = full_by_id(st.group, at, out_index, [](std::size_t) { return std::int32_t{-1}; });
             return d;
-          }, "Particle arrays ordered by particle id.");
+          }, "Particle arrays ordered by particle id (removed particles: kind KIND_OUT, their state when "
+             "they left).");
 
   m.def("kernel_eval", [](const std::string& name, double h, py::array_t<double> r) {
         if (name == "wendland") return eval_kernel<kernels::Wendland>(h, r);

@@ -63,40 +63,72 @@ Solver::StateMap Solver::checkpoint() const {
   state["dt"] = {dt_};
   state["step"] = {static_cast<double>(step_)};
   state["collision_count"] = {static_cast<double>(collision_count_)};
+  // fluid particles removed after leaving the domain (empty unless parts_out_max > 0)
+  state["out_id"] = to_doubles(out_.id);
+  state["out_x"] = out_.x; state["out_y"] = out_.y; state["out_vx"] = out_.vx; state["out_vy"] = out_.vy;
+  state["out_rho"] = out_.rho; state["out_mass"] = out_.mass; state["out_t"] = out_.t;
   method_checkpoint(state);
   return state;
 }
 
 void Solver::restore(const StateMap& state) {
-  const std::size_t n = s_.size();
+  const std::size_t n_case = n_created_;
+  if (s_.size() != n_case)
+    throw std::invalid_argument("restore: this solver has already removed particles; allowed: a solver "
+                                "fresh from its case");
   // check everything before changing anything
+  const std::size_t n = entry(state, "x").size();  // particles in the store at the checkpoint
+  const bool has_out = state.count("out_id") > 0;  // absent in checkpoints without removals
+  const std::size_t n_out = has_out ? entry(state, "out_id").size() : 0;
+  if (n + n_out != n_case)
+    throw std::invalid_argument("restore: the checkpoint holds " + std::to_string(n) + " particles and " +
+                                std::to_string(n_out) + " removed ones; allowed: " + std::to_string(n_case) +
+                                " in all (this solver's case)");
   const char* names[] = {"x", "y", "vx", "vy", "rho", "mass", "x_ref", "y_ref", "vx_old", "vy_old", "rho_old", "p"};
   std::vector<double>* arrays[] = {&s_.x, &s_.y, &s_.vx, &s_.vy, &s_.rho, &s_.mass, &s_.x_ref, &s_.y_ref,
                                    &s_.vx_old, &s_.vy_old, &s_.rho_old, &s_.p};
   for (std::size_t k = 0; k < std::size(names); ++k) {
+    const bool ref = k == 6 || k == 7;
+    const std::size_t want = ref && !has_moving_walls_ ? 0 : n;
     const auto& v = entry(state, names[k]);
-    if (v.size() != arrays[k]->size())
+    if (v.size() != want)
       throw std::invalid_argument(std::string("restore: '") + names[k] + "' has " + std::to_string(v.size()) +
-                                  " values; allowed: " + std::to_string(arrays[k]->size()) +
-                                  " (this solver's particles" +
-                                  (k == 6 || k == 7 ? "; empty without moving walls)" : ")"));
+                                  " values; allowed: " + std::to_string(want) + " (the checkpoint's particles" +
+                                  (ref ? "; empty without moving walls)" : ")"));
   }
+  const char* out_names[] = {"out_x", "out_y", "out_vx", "out_vy", "out_rho", "out_mass", "out_t"};
+  if (has_out)
+    for (const char* key : out_names)
+      if (entry(state, key).size() != n_out)
+        throw std::invalid_argument(std::string("restore: '") + key + "' has " +
+                                    std::to_string(entry(state, key).size()) + " values; allowed: " +
+                                    std::to_string(n_out) + " (as many as out_id)");
+  const double max_id = static_cast<double>(n_case) - 1;
   auto kind = integers<std::uint8_t>(state, "kind", n, 0, DUMMY);
   auto group = integers<std::int32_t>(state, "group", n, -1, static_cast<double>(groups_.size()) - 1);
-  auto id = integers<std::int64_t>(state, "id", n, 0, static_cast<double>(n) - 1);
-  // the same particles as this solver's case: every id once, with its kind and wall group
-  std::vector<std::size_t> now_at(n);
-  for (std::size_t i = 0; i < n; ++i) now_at[static_cast<std::size_t>(s_.id[i])] = i;
-  std::vector<std::uint8_t> seen(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto k = static_cast<std::size_t>(id[i]);
+  auto id = integers<std::int64_t>(state, "id", n, 0, max_id);
+  auto out_id = has_out ? integers<std::int64_t>(state, "out_id", n_out, 0, max_id) : std::vector<std::int64_t>{};
+  // the same particles as this solver's case: every id once, with its kind and wall group;
+  // removed ones were fluid
+  std::vector<std::size_t> now_at(n_case);
+  for (std::size_t i = 0; i < n_case; ++i) now_at[static_cast<std::size_t>(s_.id[i])] = i;
+  std::vector<std::uint8_t> seen(n_case, 0);
+  auto claim = [&](std::int64_t pid) {
+    const auto k = static_cast<std::size_t>(pid);
     if (seen[k]) throw std::invalid_argument("restore: particle id " + std::to_string(k) + " appears twice");
     seen[k] = 1;
-    const std::size_t j = now_at[k];
+    return now_at[k];
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = claim(id[i]);
     if (kind[i] != s_.kind[j] || group[i] != s_.group[j])
-      throw std::invalid_argument("restore: particle id " + std::to_string(k) +
+      throw std::invalid_argument("restore: particle id " + std::to_string(id[i]) +
                                   " has another kind or wall group than in this solver's case");
   }
+  for (std::size_t i = 0; i < n_out; ++i)
+    if (s_.kind[claim(out_id[i])] != FLUID)
+      throw std::invalid_argument("restore: removed particle id " + std::to_string(out_id[i]) +
+                                  " is not a fluid particle of this solver's case");
   const double step = scalar(state, "step"), collisions = scalar(state, "collision_count");
   const double t = scalar(state, "t"), dt = scalar(state, "dt");
 
@@ -104,6 +136,15 @@ void Solver::restore(const StateMap& state) {
   s_.kind = std::move(kind);
   s_.group = std::move(group);
   s_.id = std::move(id);
+  for (auto* v : {&s_.cs, &s_.ax, &s_.ay, &s_.drho, &s_.xsph_vx, &s_.xsph_vy, &s_.mu_max, &s_.x_start, &s_.y_start})
+    if (!v->empty()) v->assign(n, 0.0);  // rates: recomputed by the next step
+  out_ = RemovedParticles{};
+  if (has_out) {
+    out_.id = std::move(out_id);
+    out_.x = entry(state, "out_x"); out_.y = entry(state, "out_y");
+    out_.vx = entry(state, "out_vx"); out_.vy = entry(state, "out_vy");
+    out_.rho = entry(state, "out_rho"); out_.mass = entry(state, "out_mass"); out_.t = entry(state, "out_t");
+  }
   t_ = t;
   dt_ = dt;
   step_ = static_cast<std::int64_t>(step);
@@ -112,10 +153,7 @@ void Solver::restore(const StateMap& state) {
 
   // Rebuild the neighbour index, carrying p by particle (the sort does not move rate arrays).
   // The sort is stable, so the next step's own sort gives the same order as without this one.
-  std::vector<double> p_by_id(n);
-  for (std::size_t i = 0; i < n; ++i) p_by_id[static_cast<std::size_t>(s_.id[i])] = s_.p[i];
-  cells_.sort_and_build(s_);
-  for (std::size_t i = 0; i < n; ++i) s_.p[i] = p_by_id[static_cast<std::size_t>(s_.id[i])];
+  sort_keeping_pressure();
 }
 
 }  // namespace pcbench

@@ -44,6 +44,23 @@ struct ParticleStore {
     for (auto* v : {&p, &cs, &ax, &ay, &drho, &xsph_vx, &xsph_vy, &mu_max, &x_start, &y_start}) v->assign(n, 0.0);
   }
 
+  /// Drop the particles with keep[i] == 0, keeping the order of the rest: every array of the
+  /// store's length (persistent and rate; p carries the MPS warm start) shrinks with it, arrays a
+  /// case does not use stay empty.
+  void compact(const std::vector<std::uint8_t>& keep) {
+    const std::size_t n = size();
+    auto shrink = [&](auto& a) {
+      if (a.size() != n) return;
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (keep[i]) a[k++] = a[i];
+      a.resize(k);
+    };
+    for_each_persistent_double(shrink);
+    shrink(kind); shrink(group); shrink(id);
+    for (auto* v : {&p, &cs, &ax, &ay, &drho, &xsph_vx, &xsph_vy, &mu_max, &x_start, &y_start}) shrink(*v);
+  }
+
   /// Apply a gather permutation: new[i] = old[perm[i]]. `scratch` avoids allocation per call.
   /// Called inside no parallel region; each array's gather is split over the threads.
   void permute(const std::vector<std::int64_t>& perm, std::vector<double>& scratch,

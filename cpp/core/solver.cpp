@@ -28,6 +28,10 @@ void Solver::set_particles(std::vector<double> x, std::vector<double> y, std::ve
   s_.vx_old = s_.vx; s_.vy_old = s_.vy; s_.rho_old = s_.rho;
   s_.id.resize(n);
   for (std::size_t i = 0; i < n; ++i) s_.id[i] = static_cast<std::int64_t>(i);
+  n_created_ = n;
+  n_fluid_created_ = 0;
+  for (std::size_t i = 0; i < n; ++i) n_fluid_created_ += s_.kind[i] == FLUID;
+  out_ = RemovedParticles{};
   s_.resize_rates();
   group_kin_.assign(groups_.size(), RigidKinematics{});
   apply_wall_motion(t_);  // wall velocities at the start (a motion may start moving)
@@ -42,7 +46,9 @@ AdvanceResult Solver::advance(double t_target, std::int64_t max_steps) {
     ++res.steps;
     if (st.ok) {
       ScopedPhase ph(timers_, "check");
-      st = check_state(rho0_, max_density_deviation_);
+      std::int64_t n_left = 0;
+      st = check_state(rho0_, max_density_deviation_, n_left);
+      if (st.ok && n_left > 0) st = remove_left_particles();
     }
     if (!st.ok) { res.status = st; break; }
   }
@@ -85,7 +91,7 @@ void Solver::apply_wall_motion(double t) {
 
 void Solver::sort_keeping_pressure() {
   const std::size_t n = s_.size();
-  p_by_id_.resize(n);
+  p_by_id_.resize(n_created_);
   for (std::size_t i = 0; i < n; ++i) p_by_id_[s_.id[i]] = s_.p[i];
   cells_.sort_and_build(s_);
   for (std::size_t i = 0; i < n; ++i) s_.p[i] = p_by_id_[s_.id[i]];
@@ -115,17 +121,21 @@ std::vector<double> Solver::fluid_fraction(const std::vector<double>& px, const 
   return out;
 }
 
-StepStatus Solver::check_state(double rho0, double max_dev) const {
+StepStatus Solver::check_state(double rho0, double max_dev, std::int64_t& n_left) const {
   const std::size_t n = s_.size();
-  std::int64_t bad = -1;  // smallest bad index, found in parallel
-#pragma omp parallel for schedule(static) reduction(max : bad)
+  const bool may_remove = parts_out_max_ > 0.0;
+  std::int64_t bad = -1;  // largest bad index, found in parallel
+  std::int64_t left = 0;  // fluid particles outside the domain that the policy removes
+#pragma omp parallel for schedule(static) reduction(max : bad) reduction(+ : left)
   for (std::size_t i = 0; i < n; ++i) {
     const bool finite = std::isfinite(s_.x[i]) && std::isfinite(s_.y[i]) && std::isfinite(s_.vx[i]) &&
                         std::isfinite(s_.vy[i]) && std::isfinite(s_.rho[i]);
     const bool inside = domain_.contains(s_.x[i], s_.y[i]);
+    if (finite && !inside && may_remove && s_.kind[i] == FLUID) { ++left; continue; }
     const bool dens = s_.kind[i] != FLUID || std::fabs(s_.rho[i] / rho0 - 1.0) <= max_dev;
     if (!(finite && inside && dens)) bad = std::max<std::int64_t>(bad, static_cast<std::int64_t>(i));
   }
+  n_left = left;
   StepStatus st;
   if (bad < 0) return st;
   const std::size_t i = static_cast<std::size_t>(bad);
@@ -137,6 +147,38 @@ StepStatus Solver::check_state(double rho0, double max_dev) const {
   if (!finite) { st.reason = "nan"; st.value = std::numeric_limits<double>::quiet_NaN(); }
   else if (!domain_.contains(s_.x[i], s_.y[i])) { st.reason = "domain"; st.value = 0; }
   else { st.reason = "density"; st.value = s_.rho[i] / rho0 - 1.0; }
+  return st;
+}
+
+StepStatus Solver::remove_left_particles() {
+  const std::size_t n = s_.size();
+  std::vector<std::uint8_t> keep(n, 1);
+  std::size_t last = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s_.kind[i] != FLUID || domain_.contains(s_.x[i], s_.y[i])) continue;
+    keep[i] = 0;
+    last = i;
+    out_.id.push_back(s_.id[i]);
+    out_.x.push_back(s_.x[i]); out_.y.push_back(s_.y[i]);
+    out_.vx.push_back(s_.vx[i]); out_.vy.push_back(s_.vy[i]);
+    out_.rho.push_back(s_.rho[i]); out_.mass.push_back(s_.mass[i]);
+    out_.t.push_back(t_);
+  }
+  StepStatus st;
+  if (last == n) return st;
+  st.particle = s_.id[last];
+  st.x = s_.x[last]; st.y = s_.y[last];
+  s_.compact(keep);
+  sort_keeping_pressure();  // the neighbour index held the removed particles
+  const double share = n_fluid_created_ ? static_cast<double>(out_.size()) / n_fluid_created_ : 1.0;
+  if (share > parts_out_max_) {
+    st.ok = false;
+    st.reason = "parts_out";
+    st.value = share;
+    st.t = t_; st.step = step_;
+  } else {
+    st.particle = -1; st.x = st.y = 0;
+  }
   return st;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <utility>
@@ -31,10 +32,18 @@ inline constexpr bool kOptionalTermsCompiled = true;
 /// Why a run stopped early. `ok` means no instability was detected.
 struct StepStatus {
   bool ok = true;
-  std::string reason;      ///< "nan", "density", "domain"
+  std::string reason;      ///< "nan", "density", "domain", "parts_out" (removals over the budget)
   std::int64_t particle = -1;  ///< particle id
   double x = 0, y = 0, value = 0, t = 0;
   std::int64_t step = 0;
+};
+
+/// Fluid particles removed from the store after leaving the domain (parts_out_max > 0), with
+/// their state when they left. Ids are never reused; the store keeps only the others.
+struct RemovedParticles {
+  std::vector<std::int64_t> id;
+  std::vector<double> x, y, vx, vy, rho, mass, t;
+  std::size_t size() const { return id.size(); }
 };
 
 struct AdvanceResult {
@@ -62,6 +71,21 @@ class Solver {
   /// Run until simulated time >= t_target (the last step is shortened to land on it) or until
   /// `max_steps` steps were taken, or until the state goes unstable.
   AdvanceResult advance(double t_target, std::int64_t max_steps);
+
+  /// Particles-out policy: a fluid particle found outside the domain box (a jet over a wall, a
+  /// splash through the open top) is removed and recorded, and the run stops ("parts_out") only
+  /// when the removed share of the initial fluid exceeds `fraction`. 0 (the default) stops at the
+  /// first particle that leaves ("domain"). Wall particles outside the domain always stop it.
+  void set_parts_out_max(double fraction) {
+    if (!(fraction >= 0.0 && fraction < 1.0))
+      throw std::invalid_argument("parts_out_max must lie in [0, 1)");
+    parts_out_max_ = fraction;
+  }
+  double parts_out_max() const { return parts_out_max_; }
+  const RemovedParticles& removed_particles() const { return out_; }
+  /// Particles the case created (store plus removed); ids run over 0 .. num_created - 1.
+  std::size_t num_created() const { return n_created_; }
+  std::size_t num_fluid_created() const { return n_fluid_created_; }
 
   /// Kernel-normalised fluid pressure at points (probe type a): sum V_j P_j W / sum V_j W.
   virtual std::vector<double> interpolate_pressure(const std::vector<double>& px,
@@ -151,7 +175,12 @@ class Solver {
   /// (pressure is not a persistent array: MPS warm-starts its solve from it).
   void sort_keeping_pressure();
   /// NaN, density out of [1-dev, 1+dev] rho0 for fluid, or a particle outside the domain box.
-  StepStatus check_state(double rho0, double max_dev) const;
+  /// With parts_out_max > 0 a (finite) fluid particle outside the box is no failure: it is
+  /// counted in `n_left` for remove_left_particles.
+  StepStatus check_state(double rho0, double max_dev, std::int64_t& n_left) const;
+  /// Remove the fluid particles outside the domain from the store (recorded in out_), then stop
+  /// ("parts_out") if the removed share of the fluid passed parts_out_max.
+  StepStatus remove_left_particles();
 
   ParticleStore s_;
   std::vector<WallGroup> groups_;
@@ -170,6 +199,9 @@ class Solver {
   std::int64_t collision_count_ = 0;
   CollisionScratch collision_scratch_;
   std::vector<double> p_by_id_;      ///< scratch of sort_keeping_pressure
+  RemovedParticles out_;             ///< fluid particles removed after leaving the domain
+  double parts_out_max_ = 0.0;       ///< share of the fluid that may be removed before the run stops
+  std::size_t n_created_ = 0, n_fluid_created_ = 0;
 };
 
 }  // namespace pcbench

@@ -30,6 +30,7 @@ def attach_case(solver, values: dict, geom, rho) -> "_core.Solver":
         solver.add_wall_group(g)
     for zone in geom.step_modifiers:
         solver.add_step_modifier(zone)
+    solver.set_parts_out_max(values["parts_out_max"])
     n = len(geom.x)
     solver.set_particles(geom.x, geom.y, np.zeros(n), np.zeros(n), np.asarray(rho, float),
                          np.full(n, values["rho0"] * values["dp"] ** 2), geom.kind, geom.group)
