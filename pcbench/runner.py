@@ -97,13 +97,16 @@ def git_commit() -> str:
     return commit if re.fullmatch(r"[0-9a-f]{40}", commit) else "unknown"
 
 
-def fluid_diagnostics(state: dict, rho0: float) -> dict:
+def fluid_diagnostics(state: dict, rho0: float, g: float = 9.81) -> dict:
+    """Largest density error, kinetic and potential energy (m g y, from y = 0) of the fluid in
+    the domain (per unit width): their sum against its start is the energy the scheme dissipated."""
     fl = state["kind"] == 0
     rho = state["rho"][fl]
     v2 = state["vx"][fl] ** 2 + state["vy"][fl] ** 2
     m = state["mass"][fl]
     return {"max_density_error": float(np.max(np.abs(rho / rho0 - 1.0))) if rho.size else 0.0,
-            "kinetic_energy": float(0.5 * np.sum(m * v2))}
+            "kinetic_energy": float(0.5 * np.sum(m * v2)),
+            "potential_energy": float(g * np.sum(m * state["y"][fl]))}
 
 
 # ---- the run folder ---------------------------------------------------------------------------
@@ -220,9 +223,12 @@ class _Session:
         state = solver.state()
         row = {"t": t, "dt": solver.last_dt, "step": solver.step_count}
         row.update(self.c.diagnostics(v, self.geom, state))
-        row.update(fluid_diagnostics(state, v["rho0"]))
+        row.update(fluid_diagnostics(state, v["rho0"], v["g"]))
         row.update(self.walldiag.evaluate(state, group_frame(solver, self.geom, self.geom.frame_group)))
         row["collisions"] = solver.collision_count
+        for g, group in enumerate(self.geom.wall_groups):  # the collision model's share of the wall load
+            jx, jy = solver.collision_impulse(g)
+            row[f"collision_impulse_x_{group.name}"], row[f"collision_impulse_y_{group.name}"] = jx, jy
         row["particles_out"] = solver.particles_out  # fluid removed after leaving the domain (cumulative)
         row.update(self.probe_set.read(solver, state))  # probe columns in the user's order
         row.update(solver.step_diagnostics())  # method-specific (MPS: pressure-solve iterations, residual)

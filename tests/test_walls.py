@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import pcbench
+from pcbench.analysis.momentum import runup_summary
 from pcbench.params import ParameterError, parse_probes
 from pcbench.reference import load_reference
 from pcbench.studies import COLLISION_CASES
@@ -169,7 +170,7 @@ def buchner_p1(tmp_path_factory):
           f"{mean_sim:.3f} at 0.16 m (time mean; {mean_sim_at_exp:.3f} at the experiment's samples), "
           f"{mean_sim_02h:.3f} at 0.2 H = 0.12 m, vs {mean_exp:.3f}")
     return {"t_sim": t_sim, "t_exp": t_exp, "mean_sim": mean_sim, "mean_exp": mean_exp,
-            "mean_sim_02h": mean_sim_02h}
+            "mean_sim_02h": mean_sim_02h, "run": r}
 
 
 @pytest.mark.acceptance
@@ -181,13 +182,15 @@ def test_buchner_p1_first_impact_time_within_5pct(buchner_p1):
 @pytest.mark.acceptance
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured, no code error: time-mean P1 at y = 0.16 m over tstar "
-                   "[3, 5] is 0.28-0.35 vs 0.546, converged in dp (0.02/0.015/0.01 within 0.04) and for "
-                   "every variant tried (alpha 0.01-0.2, delta 0/0.1, c0 50/100, Wendland/cubic, "
-                   "h = 1.41/2 dp, Verlet/PC, collision on/off); the inflow at x = 3 m matches Ritter's "
-                   "depth and velocity within 10%, and the wall force over [3, 5] (782 N/m) equals the "
-                   "inflow momentum flux (791 N/m), so a 2D flow puts that load below ~0.2 m: 0.51 at "
-                   "0.12 m, 0.31 at 0.16 m, 0.17 at 0.20 m. Codes carrying this curve compare it at 0.2 H "
-                   "(test below)")
+                   "[3, 5] is 0.308 (dp 0.02) and 0.314 (dp 0.01) vs 0.546, and for every variant tried "
+                   "(alpha 0.01-0.2, delta 0/0.1, c0 50/100, Wendland/cubic, h = 1.41/2 dp, Verlet/PC, "
+                   "collision on/off). The load is right: the wall force (pressure 817 N/m plus the "
+                   "collision model's 90 N/m at dp 0.02; 766 + 39 at dp 0.01) is 1.03 and 0.90 of the "
+                   "control-volume balance (flux - dM/dt = 881 / 890 N/m), the inflow at x = 3 m is within "
+                   "13 % of Ritter's velocity and 9 % of his depth, and the scheme loses 4 % (dp 0.02) and "
+                   "1 % (dp 0.01) of the released energy before the front meets the wall; a 2D flow with "
+                   "that load has it low on the wall (profile in the report: 0.49 at 0.12 m, 0.31 at "
+                   "0.16 m). Codes carrying this curve compare it at 0.2 H (test below)")
 def test_buchner_p1_mean_pressure_tstar_3_to_5_within_20pct(buchner_p1):
     assert abs(buchner_p1["mean_sim"] / buchner_p1["mean_exp"] - 1.0) < 0.20
 
@@ -198,6 +201,93 @@ def test_buchner_p1_at_0p2H_mean_pressure_tstar_3_to_5_within_20pct(buchner_p1):
     # P1 read at 0.2 H = 0.12 m, the height at which PySPH (whose digitised curve this is) and
     # Proteus compare the experiment; Adami et al. 2012 likewise shift the probe (after Greco)
     assert abs(buchner_p1["mean_sim_02h"] / buchner_p1["mean_exp"] - 1.0) < 0.20
+
+
+# ---------------------------------------------------------------- the run-up's wall load
+# Over tstar in [3, 5] the wall force per unit width (the downstream-wall pressure integral plus
+# the collision model's impulse rate into that wall) must equal the horizontal momentum balance of
+# the control volume between x = 3 m and the wall (flux - dM/dt; pcbench.analysis.momentum).
+
+def _runup(run):
+    v = run.manifest["parameters"]
+    T = np.sqrt(v["column_height"] / v["g"])
+    return runup_summary(run.timeseries, v, 3.0 * T, 5.0 * T)
+
+
+@pytest.fixture(scope="module")
+def buchner_mps(tmp_path_factory):
+    """MPS (defaults) on Buchner at dp = 0.02 to tstar 5.2."""
+    r = pcbench.run("buchner", method="mps", out=tmp_path_factory.mktemp("bu-mps"), dp=0.02,
+                    t_end=5.2 / np.sqrt(G / 0.6), max_density_deviation=0.5, threads=1, vtk=False,
+                    snapshot_dt=1.0)
+    assert r.ok, r.manifest["message"]
+    return r
+
+
+def _print_runup(name, m):
+    print(f"\n{name}: wall force {m['wall_force']:.0f} N/m (pressure {m['wall_force_pressure']:.0f} + collision "
+          f"{m['wall_force_collision']:.0f}) vs balance {m['balance']:.0f} (ratio {m['ratio']:.3f}); inflow "
+          f"u {m['velocity']:.2f} vs Ritter {m['velocity_ritter']:.2f} m/s, depth {m['depth']:.3f} vs "
+          f"{m['depth_ritter']:.3f} m; run-up {m['runup']:.2f} m; energy lost before impact "
+          f"{100 * m['energy_loss']:.1f} %")
+
+
+@pytest.mark.acceptance
+@pytest.mark.slow
+def test_buchner_sph_adami_wall_force_matches_control_volume_balance_within_10pct(buchner_p1):
+    m = _runup(buchner_p1["run"])
+    _print_runup("SPH-Adami dp 0.02", m)
+    assert abs(m["ratio"] - 1.0) < 0.10
+
+
+@pytest.mark.acceptance
+@pytest.mark.slow
+def test_buchner_mps_wall_force_matches_control_volume_balance_within_10pct(buchner_mps):
+    m = _runup(buchner_mps)
+    _print_runup("MPS dp 0.02", m)
+    assert abs(m["ratio"] - 1.0) < 0.10
+
+
+@pytest.mark.acceptance
+@pytest.mark.slow
+def test_buchner_sph_adami_inflow_within_15pct_of_ritter(buchner_p1):
+    # Ritter's ideal dam break has no floor friction: the measured inflow may fall a little short
+    m = _runup(buchner_p1["run"])
+    assert abs(m["velocity"] / m["velocity_ritter"] - 1.0) < 0.15
+    assert abs(m["depth"] / m["depth_ritter"] - 1.0) < 0.15
+
+
+@pytest.mark.acceptance
+@pytest.mark.slow
+def test_buchner_sph_adami_loses_under_5pct_of_the_released_energy_before_impact(buchner_p1):
+    assert _runup(buchner_p1["run"])["energy_loss"] < 0.05
+
+
+@pytest.mark.acceptance
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="measured: MPS loses 27 % (dp 0.02) and about 19 % (dp 0.01) of the "
+                   "released potential energy before the front meets the wall (SPH-Adami 4 % and 1 %), "
+                   "13 % and 10 % of it in the first 0.1 s of the collapse; its fluid-fluid collision "
+                   "model (a 0.97, b 0.2) is the main sink there, and without it the particles go "
+                   "through the floor at t = 0.11-0.15 s. Variants tried at dp 0.02 (collision a 0.8/0.9, "
+                   "b 0.6/1.0, cfl 0.1, relaxation 0.001/0.05, beta1 0.9, the CMPS gradient) keep the "
+                   "inflow at 1.3-1.7 m/s against Ritter's 2.86")
+def test_buchner_mps_loses_under_5pct_of_the_released_energy_before_impact(buchner_mps):
+    assert _runup(buchner_mps)["energy_loss"] < 0.05
+
+
+@pytest.mark.acceptance
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="measured: MPS wall force over tstar [3, 5] is 0.70 (dp 0.02: 636 "
+                   "vs 907 N/m) and 0.76 (dp 0.01) of SPH-Adami's. Both match their own control-volume "
+                   "balance within 4 % (dp 0.02), so neither misreads its wall: MPS carries less momentum "
+                   "to the wall (inflow 1.68 m/s against SPH 2.50 and Ritter 2.86, impact at tstar 3.27 "
+                   "against 2.57 and the experiment's 2.51) because it dissipates a quarter of the "
+                   "released energy on the way (test above)")
+def test_buchner_mps_wall_force_within_10pct_of_sph_adami(buchner_p1, buchner_mps):
+    sph, mps = _runup(buchner_p1["run"]), _runup(buchner_mps)
+    print(f"\nMPS / SPH-Adami wall force dp 0.02: {mps['wall_force'] / sph['wall_force']:.3f}")
+    assert abs(mps["wall_force"] / sph["wall_force"] - 1.0) < 0.10
 
 
 # ---------------------------------------------------------------- MPS reads its wall pressure

@@ -39,6 +39,18 @@ def test_dry_run_lists_every_study(tmp_path, config):
         assert re.search(rf"^{rule}\s+\d+", r.stdout, re.M), f"{rule} missing from the dry run"
 
 
+def test_slurm_profile_sizes_every_rule():
+    # a rule left to the fallback block gets its 30 min and no cpus_per_task: a long flume run
+    # would be killed by the cluster, a 2-thread run given one core
+    profile = yaml.safe_load((ROOT / "workflows" / "profiles" / "slurm" / "config.yaml").read_text())
+    sized = profile["set-resources"]
+    missing = [r for r in STUDY_RULES if r not in sized]
+    assert not missing, f"rules without set-resources in the SLURM profile: {missing}"
+    for rule, res in sized.items():
+        assert rule in STUDY_RULES, f"set-resources names {rule}, which no rules file defines"
+        assert res["runtime"] > 0 and res["mem_mb"] > 0 and "cpus_per_task" in res, rule
+
+
 def test_bad_config_is_rejected_by_schema(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text(QUICK.read_text().replace("dp: [0.015, 0.0075]", "dp: [-1]"))

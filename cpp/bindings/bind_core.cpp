@@ -173,6 +173,8 @@ void register_core(py::module_& m) {
       .def_property_readonly("step_count", &Solver::step_count)
       .def_property_readonly("last_dt", &Solver::last_dt)
       .def_property_readonly("collision_count", &Solver::collision_count)
+      .def("collision_impulse", &Solver::collision_impulse, py::arg("group"),
+           "Cumulative impulse (x, y) the collision model took from the fluid into wall group `group`.")
       .def_property_readonly("num_particles", [](const Solver& s) { return s.store().size(); })
       .def("timers", [](Solver& s) { return s.timers().seconds; })
       .def("store_bytes", [](const Solver& s) { return s.store().heap_bytes(); },

@@ -12,6 +12,10 @@ void register_mps(py::module_& m) {
       .value("ic", PPEPreconditioner::IncompleteCholesky)
       .value("jacobi", PPEPreconditioner::Jacobi);
 
+  py::enum_<PressureGradient>(m, "PressureGradient")
+      .value("pmin", PressureGradient::PMin)
+      .value("cmps", PressureGradient::CMPS);
+
   py::class_<MPSParams>(m, "MPSParams")
       .def(py::init<>())
       .def_readwrite("dp", &MPSParams::dp).def_readwrite("rho0", &MPSParams::rho0)
@@ -23,6 +27,7 @@ void register_mps(py::module_& m) {
       .def_readwrite("surface_both", &MPSParams::surface_both)
       .def_readwrite("ppe_tol", &MPSParams::ppe_tol).def_readwrite("ppe_max_iter", &MPSParams::ppe_max_iter)
       .def_readwrite("preconditioner", &MPSParams::preconditioner)
+      .def_readwrite("gradient", &MPSParams::gradient)
       .def_readwrite("cfl", &MPSParams::cfl).def_readwrite("dt_max", &MPSParams::dt_max)
       .def_readwrite("collision_a", &MPSParams::collision_a)
       .def_readwrite("collision_b", &MPSParams::collision_b)

@@ -129,6 +129,15 @@ class Solver {
   }
   /// Cumulative number of colliding (fluid, neighbour) pairs corrected by the collision model.
   std::int64_t collision_count() const { return collision_count_; }
+  /// Cumulative impulse (x, y) the collision model took from the fluid into wall group g since
+  /// t = 0 (N s per unit width): its time derivative is the part of the wall load that the
+  /// collision model carries, beside the wall pressure.
+  std::pair<double, double> collision_impulse(int g) const {
+    const std::size_t k = 2 * static_cast<std::size_t>(g);
+    if (g < 0 || g >= static_cast<int>(groups_.size())) throw std::out_of_range("collision_impulse: no such wall group");
+    if (k + 1 >= collision_impulse_.size()) return {0.0, 0.0};
+    return {collision_impulse_[k], collision_impulse_[k + 1]};
+  }
 
   /// Checkpoint and resume (core/checkpoint.cpp). `checkpoint` returns every persistent array of
   /// the store in store order (x, y, vx, vy, rho, mass, x_ref, y_ref, vx_old, vy_old, rho_old, p,
@@ -197,6 +206,7 @@ class Solver {
   bool has_moving_walls_ = false;
   bool collisions_active_ = false;   ///< some wall group (or the fluid) has collision_a > 0 (eq 35)
   std::int64_t collision_count_ = 0;
+  std::vector<double> collision_impulse_;  ///< per wall group (x, y), cumulative (collision_impulse)
   CollisionScratch collision_scratch_;
   std::vector<double> p_by_id_;      ///< scratch of sort_keeping_pressure
   RemovedParticles out_;             ///< fluid particles removed after leaving the domain

@@ -269,23 +269,33 @@ void MPSBase::solve_ppe() {
 
 // u = u* - dt/rho0 grad P (eq 8 with re_n and P_min_i, the minimum over i and its fluid/wall
 // neighbours, in place of P_i: the gradient then only pushes particles apart); x += u dt.
-// Dummy particles (P = 0 by convention, outside the PPE) are left out of the gradient and P_min.
+// With gradient = cmps the pair term is (P_i + P_j) - (P_min_i + P_min_j) (Khayyer & Gotoh 2008),
+// antisymmetric in i, j. Dummy particles (P = 0 by convention, outside the PPE) are left out of
+// the gradient and P_min.
 void MPSBase::pressure_update(double dt) {
   const std::size_t n = s_.size();
   const double c = kDim / lat_n_.n0 * dt / p_.rho0;
+  const bool cmps = p_.gradient == PressureGradient::CMPS;
+  pmin_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double pmin = s_.p[i];
+    if (s_.kind[i] != DUMMY && (cmps || s_.kind[i] == FLUID))
+      for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
+        const std::size_t j = nb_.n_j[k];
+        if (s_.kind[j] != DUMMY) pmin = std::min(pmin, s_.p[j]);
+      }
+    pmin_[i] = pmin;
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (s_.kind[i] != FLUID) continue;
-    double pmin = s_.p[i];
-    for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
-      const std::size_t j = nb_.n_j[k];
-      if (s_.kind[j] != DUMMY) pmin = std::min(pmin, s_.p[j]);
-    }
+    const double pmin = pmin_[i], pi = cmps ? s_.p[i] : 0.0;
     double gx = 0, gy = 0;
     for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
       const std::size_t j = nb_.n_j[k];
       if (s_.kind[j] == DUMMY) continue;
-      const double dpj = s_.p[j] - pmin;
+      const double dpj = cmps ? (pi + s_.p[j]) - (pmin + pmin_[j]) : s_.p[j] - pmin;
       gx += dpj * nb_.n_ex[k];
       gy += dpj * nb_.n_ey[k];
     }
@@ -324,7 +334,7 @@ std::size_t MPSBase::method_heap_bytes() const {
   };
   std::size_t b = nb_bytes(nb_);
   for (const auto& l : nb_local_) b += nb_bytes(l);
-  for (const auto* v : {&n_, &p_by_id_, &ustar_x_, &ustar_y_, &x0_}) b += v->capacity() * sizeof(double);  // p_by_id_: the base's sort scratch
+  for (const auto* v : {&n_, &p_by_id_, &ustar_x_, &ustar_y_, &x0_, &pmin_}) b += v->capacity() * sizeof(double);  // p_by_id_: the base's sort scratch
   b += (count_n_.capacity() + unknown_.capacity() + row_particle_.capacity() + row_nnz_.capacity()) * sizeof(std::int32_t);
   b += surface_.capacity();
   b += static_cast<std::size_t>(A_.nonZeros()) * (sizeof(double) + sizeof(int)) +

@@ -11,6 +11,10 @@
 namespace pcbench {
 
 enum class PPEPreconditioner { IncompleteCholesky = 0, Jacobi = 1 };
+/// Pressure gradient of the velocity correction: `pmin` is eq 8 with P_min_i in place of P_i
+/// (Koshizuka & Oka 1996; the thesis); `cmps` is the antisymmetric form of Khayyer & Gotoh (2008),
+/// (P_i + P_j) - (P_min_i + P_min_j), which conserves linear momentum pair by pair.
+enum class PressureGradient { PMin = 0, CMPS = 1 };
 
 struct MPSParams {
   double dp = 0.01;
@@ -26,6 +30,7 @@ struct MPSParams {
   double ppe_tol = 1e-8;           ///< relative residual |b - A P| / |b| of the PPE solve
   int ppe_max_iter = 1000;
   PPEPreconditioner preconditioner = PPEPreconditioner::Jacobi;
+  PressureGradient gradient = PressureGradient::PMin;
   double cfl = 0.2;                ///< dt <= cfl dp / v_max
   double dt_max = 1e-3;
   double collision_a = 0.97;       ///< fluid-fluid collision range a dp (eq 35); 0 = off

@@ -140,6 +140,7 @@ class MPSBase : public Solver {
   void pressure_update(double dt); // eq 8 with P_min, then x += u dt
 
   std::vector<double> n_, ustar_x_, ustar_y_, x0_;
+  std::vector<double> pmin_;              // P_min of each particle over its non-dummy neighbours
   std::vector<std::int32_t> count_n_;     // N_i: neighbours within re_n
   std::vector<std::uint8_t> surface_;
   std::vector<std::int32_t> unknown_;     // PPE row of particle i, -1 = Dirichlet P = 0 / dummy

@@ -5,6 +5,9 @@
 // Wall neighbours take (a, b) of their wall group; fluid neighbours take (fluid_a, fluid_b)
 // (MPS uses fluid-fluid collisions, SPH passes fluid_a = 0). Velocity changes are gathered first
 // (Jacobi) so the result does not depend on thread order; positions move by dv * dt.
+// The momentum a fluid particle gives up to a wall particle, m_i (1 + b)/2 v_n e_ij, is added to
+// the wall group's collision impulse: the part of the wall load the model carries (it is not in
+// the wall pressure).
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -44,17 +47,22 @@ inline void flag_near_walls(const ParticleStore& s, const CellList& cells,
   }
 }
 
-/// Returns the number of particle pairs that collided in this call.
+/// Returns the number of particle pairs that collided in this call; adds the impulse the fluid
+/// gave each wall group to impulse[2 g], impulse[2 g + 1] (x, y; N s per unit width in 2D).
 inline std::int64_t apply_collisions(ParticleStore& s, const CellList& cells,
                                      const std::vector<WallGroup>& groups, double dp, double dt,
-                                     double fluid_a, double fluid_b, CollisionScratch& scr) {
+                                     double fluid_a, double fluid_b, CollisionScratch& scr,
+                                     std::vector<double>& impulse) {
   const std::size_t n = s.size();
+  impulse.resize(2 * groups.size(), 0.0);
+  const int ng2 = static_cast<int>(impulse.size());
+  double* __restrict acc = impulse.data();
   scr.dvx.assign(n, 0.0);
   scr.dvy.assign(n, 0.0);
   const bool wall_only = fluid_a <= 0.0;
   if (wall_only) flag_near_walls(s, cells, groups, dp, scr.near_wall);
   std::int64_t hits = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : hits)
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : hits, acc[:ng2])
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] != FLUID || (wall_only && !scr.near_wall[i])) continue;
     const double xi = s.x[i], yi = s.y[i], vxi = s.vx[i], vyi = s.vy[i];
@@ -73,6 +81,10 @@ inline std::int64_t apply_collisions(ParticleStore& s, const CellList& cells,
       if (vn <= 0.0) return;
       const double k = 0.5 * (1.0 + b) * vn / r;  // eq 35
       dvx -= k * ex; dvy -= k * ey;
+      if (s.kind[j] != FLUID) {  // the wall takes the momentum the fluid particle gives up
+        const std::size_t g2 = 2 * static_cast<std::size_t>(s.group[j]);
+        acc[g2] += s.mass[i] * k * ex; acc[g2 + 1] += s.mass[i] * k * ey;
+      }
       ++hits;
     });
     scr.dvx[i] = dvx; scr.dvy[i] = dvy;

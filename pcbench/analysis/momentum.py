@@ -92,3 +92,48 @@ def window_balance(t: np.ndarray, force: np.ndarray, flux: np.ndarray, momentum:
     f_wall, phi = float(np.mean(force[w])), float(np.mean(flux[w]))
     return {"wall_force": f_wall, "flux": phi, "dMdt": float(dmdt), "balance": phi - float(dmdt),
             "ratio": f_wall / (phi - float(dmdt))}
+
+
+def energy_loss_fraction(ts, t: float) -> float:
+    """Share of the potential energy released up to time t that the fluid no longer holds as
+    kinetic energy: (PE0 - PE - KE) / (PE0 - PE) from a run's timeseries (kinetic_energy,
+    potential_energy). 0 for a scheme that conserves energy; the physical loss before a dam-break
+    front meets a wall is small (viscous, at these scales a few per cent)."""
+    i = int(np.argmin(np.abs(ts["t"].to_numpy() - t)))
+    pe0 = float(ts["potential_energy"].iloc[0])
+    released = pe0 - float(ts["potential_energy"].iloc[i])
+    return (released - float(ts["kinetic_energy"].iloc[i])) / released if released > 0 else float("nan")
+
+
+def runup_summary(ts, v: dict, t1: float, t2: float) -> dict:
+    """The run-up's momentum balance over [t1, t2] from a Buchner run's timeseries (columns
+    written by the case: wall_force, cv_flux, cv_momentum, inflow_depth, inflow_velocity, runup,
+    collision_impulse_x_downstream, p_wall_y*) and its parameters `v`:
+
+    wall_force_pressure and wall_force_collision (the collision model's share, the rate of its
+    impulse into the downstream wall) and their sum wall_force; flux, dMdt and balance of the
+    control volume; ratio = wall_force / balance; inflow depth and velocity against Ritter's at
+    the control section; mean run-up height; energy_loss before the front meets the wall; and
+    the wall pressure profile (heights, time-mean pressures)."""
+    t = ts["t"].to_numpy()
+    b = window_balance(t, ts["wall_force"].to_numpy(), ts["cv_flux"].to_numpy(), ts["cv_momentum"].to_numpy(), t1, t2)
+    w = (t >= t1) & (t <= t2)
+    tw = t[w]
+    col = "collision_impulse_x_downstream"
+    f_coll = 0.0
+    if col in ts:
+        j = ts[col].to_numpy()[w]
+        f_coll = float((j[-1] - j[0]) / (tw[-1] - tw[0]))
+    h_r, u_r = ritter(v["control_section"], tw, v["column_width"], v["column_height"], v["g"])
+    arrive = ts["front_x"].to_numpy() >= v["tank_length"] - 0.5 * v["dp"]
+    t_arrive = float(t[int(np.argmax(arrive))]) if arrive.any() else float("nan")
+    bands = sorted((float(c[len("p_wall_y"):]), c) for c in ts.columns if c.startswith("p_wall_y"))
+    total = b["wall_force"] + f_coll
+    return {"wall_force_pressure": b["wall_force"], "wall_force_collision": f_coll, "wall_force": total,
+            "flux": b["flux"], "dMdt": b["dMdt"], "balance": b["balance"], "ratio": total / b["balance"],
+            "depth": float(ts["inflow_depth"][w].mean()), "depth_ritter": float(h_r.mean()),
+            "velocity": float(ts["inflow_velocity"][w].mean()), "velocity_ritter": float(u_r.mean()),
+            "runup": float(ts["runup"][w].mean()), "t_arrival": t_arrive,
+            "energy_loss": energy_loss_fraction(ts, t_arrive) if np.isfinite(t_arrive) else float("nan"),
+            "profile_y": np.array([y for y, _ in bands]),
+            "profile_p": np.array([float(ts[c][w].mean()) for _, c in bands])}

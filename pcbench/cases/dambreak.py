@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..params import Param, parse_probes
+from ..analysis import momentum
+from ..params import Param, ParameterError, parse_probes
 from .base import (Case, Geometry, require_fits, require_probes_in_tank, require_resolved,
                    water_block_in_tank)
 
@@ -75,6 +76,62 @@ class Buchner(DamBreak):
     defaults = {"column_width": 1.2, "column_height": 0.6, "tank_length": 3.22, "tank_height": 2.0,
                 "dp": 0.01, "t_end": 1.85, "alpha": 0.02, "c0": 50.0, "output_dt": 0.002,
                 "probes": parse_probes("P1:3.22,0.16@wall;P1_02H:3.22,0.12@wall;P1_fluid:3.21,0.16")}
+    case_params = DamBreak.case_params + [
+        Param("control_section", 3.0, "m",
+              "x of the upstream face of the control volume around the run-up (to the right wall): "
+              "each row records the momentum flux through it, the volume's momentum, the inflow "
+              "depth and velocity there (pcbench.analysis.momentum)", low=0.0, low_open=True),
+        Param("profile_dy", 0.02, "m",
+              "height of the bands of the downstream-wall pressure profile: each row records the mean "
+              "wall pressure of every band up to the column height (columns p_wall_y<centre>); 0 = off",
+              low=0.0),
+    ]
+
+    def validate(self, v: dict) -> None:
+        super().validate(v)
+        if not (v["column_width"] < v["control_section"] < v["tank_length"] - 2.0 * v["dp"]):
+            raise ParameterError("control_section", f"{v['control_section']} m; allowed: between the column "
+                                 f"({v['column_width']} m) and the right wall less 2 dp "
+                                 f"({v['tank_length'] - 2.0 * v['dp']:g} m)")
+
+    def build(self, v: dict) -> Geometry:
+        """The tank of the dam break, with its downstream wall (every layer above the floor) a wall
+        group of its own, "downstream", so that the collision model's share of its load is
+        recorded apart from the floor's (collision_impulse_x_downstream)."""
+        from .. import _core
+
+        geom = super().build(v)
+        geom.extra["right_face"] = momentum.face_particles(geom.x, geom.y, geom.kind, v["tank_length"], v["dp"],
+                                                           v["tank_height"])
+        wall = _core.WallGroup()
+        wall.name = "downstream"
+        geom.wall_groups.append(wall)
+        geom.group[(geom.kind != 0) & (geom.x > v["tank_length"]) & (geom.y > 0.0)] = len(geom.wall_groups) - 1
+        face, dy = geom.extra["right_face"], v["profile_dy"]
+        bands = {}
+        if dy > 0:
+            for k in range(int(np.ceil(v["column_height"] / dy - 1e-9))):
+                yc = (k + 0.5) * dy
+                members = face[np.abs(geom.y[face] - yc) <= 0.5 * dy + 1e-9 * v["dp"]]
+                if members.size:
+                    bands[f"p_wall_y{yc:.3f}"] = members
+        geom.extra["profile_bands"] = bands
+        return geom
+
+    def diagnostics(self, v: dict, geom: Geometry, state: dict) -> dict:
+        """front_x, and the run-up's momentum balance (pcbench.analysis.momentum): the right-wall
+        force per unit width, the flux Phi and the depth and velocity at the control section, the
+        control volume's momentum M, and the run-up height on the wall."""
+        out = super().diagnostics(v, geom, state)
+        dp, xc = v["dp"], v["control_section"]
+        sec = momentum.section(state, xc, 2.0 * dp)
+        out.update({"wall_force": momentum.wall_force(state["p"], geom.extra["right_face"], dp),
+                    "cv_flux": sec["flux"], "cv_momentum": momentum.cv_momentum(state, xc),
+                    "inflow_depth": sec["depth"], "inflow_velocity": sec["velocity"],
+                    "runup": momentum.runup_height(state, v["tank_length"], dp)})
+        p = state["p"]
+        out.update({name: float(np.mean(p[members])) for name, members in geom.extra["profile_bands"].items()})
+        return out
 
 
 PRESETS = (DamBreakPressure(), Buchner())

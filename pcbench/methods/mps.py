@@ -39,6 +39,10 @@ PARAMS = ParamSet([
     Param("ppe_preconditioner", "jacobi", "-", "CG preconditioner: Jacobi (diagonal) or Eigen's "
           "incomplete Cholesky (5x fewer iterations, but its factorisation costs more than it saves)",
           kind=str, choices=("ic", "jacobi")),
+    Param("gradient", "pmin", "-", "pressure gradient of the velocity correction: pmin = eq 8 with "
+          "P_min_i (Koshizuka & Oka 1996, the thesis); cmps = (P_i + P_j) - (P_min_i + P_min_j), "
+          "antisymmetric, conserving momentum (Khayyer & Gotoh 2008)", kind=str, choices=("pmin", "cmps"),
+          cpp=True),
     Param("cfl", 0.2, "-", "Courant number: dt <= cfl dp / v_max", low=0.0, high=1.0, low_open=True, cpp=True),
     Param("dt_max", 1e-3, "s", "largest time step", low=0.0, low_open=True, high=1.0, cpp=True),
     Param("collision_a", 0.97, "dp", "collision range a dp (eq 35; Lee et al. via the thesis: 0.97); "

@@ -409,6 +409,57 @@ def buchner_pressure(results: Path, report: Path) -> Section | None:
     sec.tables.append(Table("P1 impact", ["run", "dp", "first impact tstar", "experiment",
                                           "mean pstar [3,5] at 0.16 m", "at 0.2 H = 0.12 m",
                                           "experiment", "status"], rows))
+    _buchner_wall_load(runs, sec, report, mean_exp)
     return sec
+
+
+def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> None:
+    """The run-up's wall load against the momentum balance of the control volume between the
+    control section and the wall, the inflow against Ritter, the energy the scheme lost before
+    the front met the wall, and the wall pressure profile (pcbench.analysis.momentum)."""
+    from ..analysis.momentum import runup_summary
+
+    done = [r for r in runs if "cv_flux" in r.timeseries and r.manifest["status"] == "completed"]
+    if not done:
+        return
+    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    rows, by_dp = [], {}
+    for r in done:
+        v = r.manifest["parameters"]
+        H, T = v["column_height"], np.sqrt(v["column_height"] / v["g"])
+        if r.timeseries["t"].iloc[-1] < 5.0 * T:
+            continue
+        m = runup_summary(r.timeseries, v, 3.0 * T, 5.0 * T)
+        by_dp.setdefault(v["dp"], {})[_label(r)] = m["wall_force"]
+        rows.append([_label(r), f"{v['dp']:g}", f"{m['wall_force_pressure']:.0f}", f"{m['wall_force_collision']:.0f}",
+                     f"{m['wall_force']:.0f}", f"{m['balance']:.0f}", f"{m['ratio']:.3f}",
+                     f"{m['depth']:.3f} / {m['depth_ritter']:.3f}", f"{m['velocity']:.2f} / {m['velocity_ritter']:.2f}",
+                     f"{m['runup']:.2f}", f"{100 * m['energy_loss']:.1f}"])
+        sec.thresholds.append(Threshold(f"{_label(r)} dp {v['dp']:g}: |wall force / control-volume balance - 1|",
+                                        abs(m["ratio"] - 1.0), 0.10))
+        if m["profile_y"].size:
+            ax.plot(m["profile_p"] / (v["rho0"] * v["g"] * H), m["profile_y"] / H, ".-", lw=0.8, ms=3,
+                    label=f"{_label(r)} dp {v['dp']:g}")
+    if not rows:
+        return
+    ax.plot([mean_exp], [0.16 / 0.6], "ks", mfc="none", label="Buchner 2002, P1 (0.16 m)")
+    ax.set_xlabel("time-mean p / (rho g H), t sqrt(g/H) in [3, 5]")
+    ax.set_ylabel("height on the wall y / H")
+    ax.set_ylim(0, 1.0)
+    _finish(fig, ax, sec, report, "buchner_wall_profile.png",
+            "Downstream-wall pressure profile, time mean over the run-up plateau, every model.")
+    sec.tables.append(Table(
+        "Run-up wall load, t sqrt(g/H) in [3, 5] (N/m): the pressure integral, the collision model's share "
+        "(the impulse it takes from the fluid into the wall, not seen by pressure sensors) and their sum, "
+        "against the control-volume balance flux - dM/dt at the control section; inflow depth and velocity "
+        "against Ritter; mean run-up height; energy lost before the front met the wall (% of the potential "
+        "energy released)",
+        ["run", "dp", "pressure", "collision", "wall force", "balance", "ratio", "depth / Ritter (m)",
+         "velocity / Ritter (m/s)", "run-up (m)", "energy lost (%)"], rows))
+    for dp, forces in sorted(by_dp.items()):
+        sph = next((f for k, f in forces.items() if k.startswith("SPH-ADAMI")), None)
+        if sph and "MPS" in forces:
+            sec.thresholds.append(Threshold(f"dp {dp:g}: |MPS wall force / SPH-Adami wall force - 1|",
+                                            abs(forces["MPS"] / sph - 1.0), 0.10))
 
 

@@ -33,10 +33,19 @@ studies:
       case4: {method: sph, set: {wall: adami, collision_a: 0.92, collision_b: 0.20}}
       case5: {method: sph, set: {wall: adami, collision_a: 0.92, collision_b: 0.35}}
   buchner_pressure:
-    # Buchner (2002) P1 on the downstream wall
+    # Buchner (2002) P1 on the downstream wall, and the run-up's wall load against the control-volume
+    # momentum balance for SPH-Adami, SPH-DBC and MPS at three resolutions (convergence in dp)
     set: {dp: 0.01, t_end: 1.85, vtk: false, snapshot_dt: 0.25, max_density_deviation: 0.5}
     variants:
       sph-adami: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2, delta: 0.1, alpha: 0.05}}
+      sph-adami-dp0.02: {method: sph, set: {dp: 0.02, wall: adami, collision_a: 0.8, collision_b: 0.2, delta: 0.1, alpha: 0.05}}
+      sph-adami-dp0.005: {method: sph, set: {dp: 0.005, wall: adami, collision_a: 0.8, collision_b: 0.2, delta: 0.1, alpha: 0.05}}
+      sph-dbc: {method: sph, set: {wall: dbc, delta: 0.1, alpha: 0.05}}
+      sph-dbc-dp0.02: {method: sph, set: {dp: 0.02, wall: dbc, delta: 0.1, alpha: 0.05}}
+      sph-dbc-dp0.005: {method: sph, set: {dp: 0.005, wall: dbc, delta: 0.1, alpha: 0.05}}
+      mps: {method: mps, set: {}}
+      mps-dp0.02: {method: mps, set: {dp: 0.02}}
+      mps-dp0.005: {method: mps, set: {dp: 0.005}}
   sloshing:
     # thesis 3.2 / 4.3 (P on the left wall at the still level, moving with the tank), Faltinsen et al.
     # (2000) elevation gauge, SPHERIC Test 10 sensor 1; SPH-DBC, SPH-Adami + collision, MPS

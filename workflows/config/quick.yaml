@@ -28,6 +28,7 @@ studies:
     set: {dp: 0.04, t_end: 1.3, vtk: false, snapshot_dt: 0.5, max_density_deviation: 0.5}
     variants:
       sph-adami: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2, delta: 0.1, alpha: 0.05}}
+      mps: {method: mps, set: {}}
   sloshing:
     set: {vtk: false, snapshot_dt: 0.5}
     variants:
