@@ -134,6 +134,7 @@ def runup_summary(ts, v: dict, t1: float, t2: float) -> dict:
             "depth": float(ts["inflow_depth"][w].mean()), "depth_ritter": float(h_r.mean()),
             "velocity": float(ts["inflow_velocity"][w].mean()), "velocity_ritter": float(u_r.mean()),
             "runup": float(ts["runup"][w].mean()), "t_arrival": t_arrive,
-            "energy_loss": energy_loss_fraction(ts, t_arrive) if np.isfinite(t_arrive) else float("nan"),
+            "energy_loss": (energy_loss_fraction(ts, t_arrive)
+                            if np.isfinite(t_arrive) and "potential_energy" in ts else float("nan")),
             "profile_y": np.array([y for y, _ in bands]),
             "profile_p": np.array([float(ts[c][w].mean()) for _, c in bands])}

@@ -413,6 +413,42 @@ def buchner_pressure(results: Path, report: Path) -> Section | None:
     return sec
 
 
+def _buchner_runup_shapes(runs, sec: Section, report: Path, tstar: float = 4.0) -> None:
+    """The run-up on the downstream wall at the snapshot nearest to t sqrt(g/H) = tstar, every run."""
+    picks = []
+    for r in runs:
+        v = r.manifest["parameters"]
+        t_want = tstar * np.sqrt(v["column_height"] / v["g"])
+        best = min(r.snapshots(), key=lambda snap: abs(snap["t"] - t_want), default=None)
+        if best is not None and abs(best["t"] - t_want) < 0.1 * t_want:
+            picks.append((r, best))
+    if not picks:
+        return
+    ncol = min(3, len(picks))
+    nrow = -(-len(picks) // ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(3.4 * ncol, 2.9 * nrow), squeeze=False)
+    for a in axes.ravel()[len(picks):]:
+        a.axis("off")
+    for a, (r, snap) in zip(axes.ravel(), picks):
+        v = r.manifest["parameters"]
+        L, H = v["tank_length"], v["column_height"]
+        near = snap["x"] > L - 1.2
+        fl, wall = near & (snap["kind"] == 0), near & ((snap["kind"] == 1) | (snap["kind"] == 2))
+        a.scatter(snap["x"][wall], snap["y"][wall], s=0.3, c="0.7")
+        sc = a.scatter(snap["x"][fl], snap["y"][fl], s=0.6, c=snap["p"][fl] / (v["rho0"] * v["g"] * H),
+                       cmap="viridis", vmin=0, vmax=1.0)
+        a.set_xlim(L - 1.2, L + 0.1)
+        a.set_ylim(-0.05, 2.0)
+        a.set_aspect("equal")
+        a.set_title(f"{_label(r)} dp {v['dp']:g}, t sqrt(g/H) = {snap['t'] * np.sqrt(v['g'] / H):.2f}", fontsize=7)
+        fig.colorbar(sc, ax=a, shrink=0.7, label="p / (rho g H)")
+    fig.tight_layout()
+    fig.savefig(report / "buchner_runup.png", dpi=110)
+    plt.close(fig)
+    sec.figures.append(Figure("buchner_runup.png", f"Run-up on the downstream wall near t sqrt(g/H) = {tstar:g}, "
+                                                   "particles coloured by pressure, every model and resolution."))
+
+
 def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> None:
     """The run-up's wall load against the momentum balance of the control volume between the
     control section and the wall, the inflow against Ritter, the energy the scheme lost before
@@ -441,13 +477,18 @@ def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> Non
             ax.plot(m["profile_p"] / (v["rho0"] * v["g"] * H), m["profile_y"] / H, ".-", lw=0.8, ms=3,
                     label=f"{_label(r)} dp {v['dp']:g}")
     if not rows:
+        plt.close(fig)
         return
+    _buchner_runup_shapes(done, sec, report)
     ax.plot([mean_exp], [0.16 / 0.6], "ks", mfc="none", label="Buchner 2002, P1 (0.16 m)")
     ax.set_xlabel("time-mean p / (rho g H), t sqrt(g/H) in [3, 5]")
     ax.set_ylabel("height on the wall y / H")
     ax.set_ylim(0, 1.0)
+    ax.set_xlim(-0.1, 1.5)
     _finish(fig, ax, sec, report, "buchner_wall_profile.png",
-            "Downstream-wall pressure profile, time mean over the run-up plateau, every model.")
+            "Downstream-wall pressure profile, time mean over the run-up plateau, every model (axis cut at "
+            "1.5: the DBC wall particles' own pressure, 6 to 12 rho g H low on the wall at dp 0.02, is not "
+            "the load; their wall-force ratio in the table says how far off it is).")
     sec.tables.append(Table(
         "Run-up wall load, t sqrt(g/H) in [3, 5] (N/m): the pressure integral, the collision model's share "
         "(the impulse it takes from the fluid into the wall, not seen by pressure sensors) and their sum, "
