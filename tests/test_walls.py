@@ -265,8 +265,8 @@ def test_buchner_sph_adami_loses_under_5pct_of_the_released_energy_before_impact
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured: MPS loses 27 % (dp 0.02) and about 19 % (dp 0.01) of the "
-                   "released potential energy before the front meets the wall (SPH-Adami 4 % and 1 %), "
+@pytest.mark.xfail(strict=True, reason="measured: MPS loses 27 % (dp 0.02), about 19 % (dp 0.01) and 16 % (dp 0.005) of the "
+                   "released potential energy before the front meets the wall (SPH-Adami 4 %, 1 %, 1.3 %), "
                    "13 % and 10 % of it in the first 0.1 s of the collapse; its fluid-fluid collision "
                    "model (a 0.97, b 0.2) is the main sink there, and without it the particles go "
                    "through the floor at t = 0.11-0.15 s. Variants tried at dp 0.02 (collision a 0.8/0.9, "
@@ -279,11 +279,13 @@ def test_buchner_mps_loses_under_5pct_of_the_released_energy_before_impact(buchn
 @pytest.mark.acceptance
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured: MPS wall force over tstar [3, 5] is 0.70 (dp 0.02: 636 "
-                   "vs 907 N/m) and 0.76 (dp 0.01) of SPH-Adami's. Both match their own control-volume "
-                   "balance within 4 % (dp 0.02), so neither misreads its wall: MPS carries less momentum "
-                   "to the wall (inflow 1.68 m/s against SPH 2.50 and Ritter 2.86, impact at tstar 3.27 "
-                   "against 2.57 and the experiment's 2.51) because it dissipates a quarter of the "
-                   "released energy on the way (test above)")
+                   "vs 907 N/m), 0.86 (dp 0.01: 691 vs 805) and 1.11 (dp 0.005: 971 vs 874) of SPH-Adami's. "
+                   "At dp 0.02 both match their own control-volume balance within 4 %, so neither misreads "
+                   "its wall: MPS carries less momentum to the wall (inflow 1.68 m/s against SPH 2.50 and "
+                   "Ritter 2.86, impact at tstar 3.27 against 2.57 and the experiment's 2.51) because it "
+                   "dissipates a quarter of the released energy on the way (test above). Its balance "
+                   "converges towards SPH's (0.70, 0.76, 0.88 of it at dp 0.02, 0.01, 0.005) while its "
+                   "wall pressure overshoots its own balance at dp 0.005 (ratio 1.24)")
 def test_buchner_mps_wall_force_within_10pct_of_sph_adami(buchner_p1, buchner_mps):
     sph, mps = _runup(buchner_p1["run"]), _runup(buchner_mps)
     print(f"\nMPS / SPH-Adami wall force dp 0.02: {mps['wall_force'] / sph['wall_force']:.3f}")
