@@ -136,8 +136,10 @@ def test_solid_end_wall_reflects_at_least_80pct(tmp_path):
 
 
 @pytest.mark.acceptance
-@pytest.mark.xfail(strict=True, reason="measured at dp 0.02, zone 1.5 L, sigma_max 10/s: Kr = 0.061 "
-                   "over t = [9.4, 12] s (one whole period of window)")
+@pytest.mark.xfail(strict=True, reason="measured at dp 0.02, zone 1.5 L, sigma_max 10/s: Kr = 0.087 over "
+                   "t = [9.4, 12] s. With the case's zone of 2 L: 0.055 (sigma_max 10/s), 0.046 (5/s), "
+                   "0.041 (3/s), 0.051 (2.93/s; 0.054 over t = [9.4, 15] s): a reflected height of about "
+                   "1.4 mm against 26 mm incident is near the estimate's noise at this resolution")
 def test_damping_zone_reflects_at_most_5pct(tmp_path):
     assert _reflection(tmp_path, "damping", damping_length=1.5 * waves.wavelength(T_R, DEPTH)).Kr <= KR_DAMPING
 
