@@ -330,20 +330,17 @@ class _Session:
 
     def _unstable_message(self, st) -> str:
         v = self.v
-        if st.reason == "parts_out":
-            n, total = self.solver.particles_out, self.solver.num_fluid_created
-            return (f"unstable at t = {st.t:.6g} s (step {st.step}): {n} fluid particle{'s' * (n != 1)} ({100 * st.value:.3g} % "
-                    f"of {total}) left the domain, above parts_out_max = {100 * v['parts_out_max']:g} %; the "
-                    f"last: particle id {st.particle} at (x, y) = ({st.x:.6g}, {st.y:.6g}). Last good "
-                    f"snapshot: snapshots/{self.snaps.count - 1:06d}.npz")
+        n_out, n_fluid = self.solver.particles_out, self.solver.num_fluid_created
         what = {"nan": "a non-finite value (NaN/inf)",
                 "domain": "a particle left the domain",
+                "parts_out": f"{n_out} fluid particle{'s' * (n_out != 1)} ({100 * st.value:.3g} % of {n_fluid}) "
+                             f"left the domain, above parts_out_max = {100 * v['parts_out_max']:g} %; the last",
                 "density": f"density error {st.value:+.3g} beyond ±{v['max_density_deviation']:g}",
                 "ppe": f"the pressure Poisson solve did not converge (relative residual "
                        f"{st.value:.3g} > ppe_tol = {v.get('ppe_tol', float('nan')):g}; "
                        f"raise ppe_max_iter or reduce dt_max / cfl)"}.get(st.reason, st.reason)
-        where = (f"; particle id {st.particle} at (x, y) = ({st.x:.6g}, {st.y:.6g})"
-                 if st.particle >= 0 else "")
+        where = (f"{':' if st.reason == 'parts_out' else ';'} particle id {st.particle} at (x, y) = "
+                 f"({st.x:.6g}, {st.y:.6g})" if st.particle >= 0 else "")
         return (f"unstable at t = {st.t:.6g} s (step {st.step}): {what}{where}. Last good "
                 f"snapshot: snapshots/{self.snaps.count - 1:06d}.npz")
 

@@ -32,14 +32,12 @@ std::vector<std::int64_t> index_by_id(const Solver& s) {
 }
 
 /// A per-particle array in id order over every particle the case created: the store's value, or
-/// `removed(k)` (k = index in RemovedParticles) for a particle removed after leaving the domain.
+/// `removed(id)` for a particle removed after leaving the domain.
 template <class T, class R>
-py::array_t<T> full_by_id(const std::vector<T>& a, const std::vector<std::int64_t>& at,
-                          const std::vector<std::int64_t>& out_index, R&& removed) {
+py::array_t<T> full_by_id(const std::vector<T>& a, const std::vector<std::int64_t>& at, R&& removed) {
   py::array_t<T> out(static_cast<py::ssize_t>(at.size()));
   auto o = out.template mutable_unchecked<1>();
-  for (std::size_t k = 0; k < at.size(); ++k) o(k) = at[k] >= 0 ? a[static_cast<std::size_t>(at[k])]
-                                                                 : removed(static_cast<std::size_t>(out_index[k]));
+  for (std::size_t k = 0; k < at.size(); ++k) o(k) = at[k] >= 0 ? a[static_cast<std::size_t>(at[k])] : removed(k);
   return out;
 }
 
@@ -140,10 +138,9 @@ void register_core(py::module_& m) {
            "Kinematics of wall group `group` at the current time.")
       .def("wall_accelerations", [](const Solver& s) {
             const auto at = index_by_id(s);
-            const std::vector<std::int64_t> none(at.size(), 0);
             auto [ax, ay] = s.wall_acceleration_field();
             auto zero = [](std::size_t) { return 0.0; };
-            return py::make_tuple(full_by_id(ax, at, none, zero), full_by_id(ay, at, none, zero));
+            return py::make_tuple(full_by_id(ax, at, zero), full_by_id(ay, at, zero));
           }, "Prescribed acceleration (ax, ay) of every particle as the Adami wall uses it, by particle id "
              "(zero for fluid and removed particles).")
       .def("set_parts_out_max", &Solver::set_parts_out_max, py::arg("fraction"),
@@ -205,19 +202,21 @@ void register_core(py::module_& m) {
             const ParticleStore& st = s.store();
             const RemovedParticles& r = s.removed_particles();
             const auto at = index_by_id(s);
-            std::vector<std::int64_t> out_index(at.size(), 0);
-            for (std::size_t k = 0; k < r.size(); ++k) out_index[static_cast<std::size_t>(r.id[k])] = static_cast<std::int64_t>(k);
-            auto of = [&](const std::vector<double>& v) { return [&v](std::size_t k) { return v[k]; }; };
+            std::vector<std::size_t> out_index(at.size(), 0);  // id -> index in RemovedParticles
+            for (std::size_t k = 0; k < r.size(); ++k) out_index[static_cast<std::size_t>(r.id[k])] = k;
+            auto of = [&out_index](const std::vector<double>& v) {
+              return [&out_index, values = &v](std::size_t id) { return (*values)[out_index[id]]; };
+            };
             py::dict d;
-            d["x"] = full_by_id(st.x, at, out_index, of(r.x));
-            d["y"] = full_by_id(st.y, at, out_index, of(r.y));
-            d["vx"] = full_by_id(st.vx, at, out_index, of(r.vx));
-            d["vy"] = full_by_id(st.vy, at, out_index, of(r.vy));
-            d["rho"] = full_by_id(st.rho, at, out_index, of(r.rho));
-            d["p"] = full_by_id(st.p, at, out_index, [](std::size_t) { return 0.0; });
-            d["mass"] = full_by_id(st.mass, at, out_index, of(r.mass));
-            d["kind"] = full_by_id(st.kind, at, out_index, [](std::size_t) { return std::uint8_t{3}; });
-            d["group"] = full_by_id(st.group, at, out_index, [](std::size_t) { return std::int32_t{-1}; });
+            d["x"] = full_by_id(st.x, at, of(r.x));
+            d["y"] = full_by_id(st.y, at, of(r.y));
+            d["vx"] = full_by_id(st.vx, at, of(r.vx));
+            d["vy"] = full_by_id(st.vy, at, of(r.vy));
+            d["rho"] = full_by_id(st.rho, at, of(r.rho));
+            d["p"] = full_by_id(st.p, at, [](std::size_t) { return 0.0; });
+            d["mass"] = full_by_id(st.mass, at, of(r.mass));
+            d["kind"] = full_by_id(st.kind, at, [](std::size_t) { return std::uint8_t{3}; });
+            d["group"] = full_by_id(st.group, at, [](std::size_t) { return std::int32_t{-1}; });
             return d;
           }, "Particle arrays ordered by particle id (removed particles: kind KIND_OUT, their state when "
              "they left).");
