@@ -119,10 +119,12 @@ PROBE_KINDS = {
     "fluid": "fluid pressure, kernel-normalised interpolation at the point",
     "wall": "wall pressure: mean of the first-layer wall particles over sensor_size around the "
             "point (on the wall face), carried to the face",
+    "force": "wall load: the normal component of the fluid's pair forces on every wall layer over "
+             "sensor_size around the point (on the wall face), per unit length (Pa)",
     "eta": "free-surface elevation gauge: on the vertical line through the point, the height where "
            "the kernel-summed fluid fraction crosses 0.5, minus the point's y (the still level)",
 }
-PROBE_SYNTAX = ("NAME:X,Y[@fluid|@wall|@eta][~GROUP], ';'-separated. ~GROUP attaches a fluid probe or "
+PROBE_SYNTAX = ("NAME:X,Y[@fluid|@wall|@force|@eta][~GROUP], ';'-separated. ~GROUP attaches a fluid probe or "
                 "gauge to a wall group (e.g. ~tank): X,Y are then in the group's frame (its position "
                 "at t = 0) and the point moves with it; wall probes move with their wall particles")
 

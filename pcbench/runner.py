@@ -208,6 +208,10 @@ class _Session:
         self.probes = c.probes(v)
         self.probe_set = ProbeSet(self.probes, self.geom, v["dp"], v["sensor_size"], v["g"],
                                   self.geom.gauge_range)
+        if self.probe_set.forces and not self.solver.has_wall_pair_forces:
+            raise ParameterError("probes", f"force probe {self.probe_set.forces[0].name}: method {method} has "
+                                           "no pairwise-balanced wall force (its pressure gradient acts on "
+                                           "pressure differences); allowed: @force with sph, @wall with any method")
         self.walldiag = WallDiagnostics(self.geom, v["dp"], v.get("h_factor", 1.5) * v["dp"],
                                         self.geom.wall_faces)
         self.output_index = 1      # next row at output_index * output_dt
@@ -230,7 +234,16 @@ class _Session:
             jx, jy = solver.collision_impulse(g)
             row[f"collision_impulse_x_{group.name}"], row[f"collision_impulse_y_{group.name}"] = jx, jy
         row["particles_out"] = solver.particles_out  # fluid removed after leaving the domain (cumulative)
-        row.update(self.probe_set.read(solver, state))  # probe columns in the user's order
+        forces = None
+        if solver.has_wall_pair_forces:  # the load of each wall group through the pair terms (SPH)
+            forces = tuple(np.asarray(a) for a in solver.wall_pair_forces())
+            wall = (state["kind"] == 1) | (state["kind"] == 2)
+            ng = len(self.geom.wall_groups)
+            for a, axis in zip(forces, "xy"):
+                tot = np.bincount(state["group"][wall], weights=a[wall], minlength=ng)
+                for g, group in enumerate(self.geom.wall_groups):
+                    row[f"wall_pair_force_{axis}_{group.name}"] = float(tot[g])
+        row.update(self.probe_set.read(solver, state, forces))  # probe columns in the user's order
         row.update(solver.step_diagnostics())  # method-specific (MPS: pressure-solve iterations, residual)
         self.rows.append(row)
         return state

@@ -24,6 +24,9 @@ BAD = [
     (["run", "dambreak", "--set", "kernel=spline"], "kernel", "one of wendland"),
     (["run", "dambreak", "--method", "fem"], "method", "allowed:"),
     (["run", "dambreak", "--set", "probes=P1:0.1"], "probes", "NAME:X,Y"),
+    (["run", "hydrostatic", "--method", "mps", "--set", "probes=F:0.5,0@force"], "probes",
+     "allowed: @force with sph"),
+    (["run", "hydrostatic", "--set", "probes=F:0.5,0.3@force"], "probes", "no wall within 3 dp"),
 ]
 
 

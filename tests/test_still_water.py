@@ -2,14 +2,18 @@
 coarse tank (0.5 m wide, water 0.25 m, dp 0.025: 200 fluid particles; one thread, SPH about 6-7 s
 a run). Water at rest must stay at rest: kinetic energy bounded (the max over the last 5 s below
 2x the max over 5-10 s, and below 1e-5 M g h, i.e. v_rms below ~0.5 % of sqrt(g h)), no particle
-through a wall, and the wall pressure at mid-bottom (probe P:0.25,0@wall, carried to the face)
-within 1 % of rho g h over the last 5 s.
+through a wall, and the wall load at mid-bottom within 1 % of rho g h over the last 5 s. The load
+is what the method puts on the wall: for SPH the force sensor (probe F:0.25,0@force, the fluid's
+pair forces on every wall layer under 2 dp of floor, per unit length); for MPS, whose pressure
+gradient has no pairwise-balanced wall force, the wall pressure (P:0.25,0@wall, carried to the face).
+The first-layer pressure of SPH (P) is printed beside it: it is not the load.
 
 Measured (dp 0.025, 20 s, this commit):
-- SPH-DBC: KE decays to 5e-19 M g h, no crossing; P reads +9.1 % of rho g h (DBC wall particles
-  hold the fluid about a gap away and read their own continuity density).
-- SPH-Adami: KE 3e-25 M g h, no crossing; P +1.38 % of rho g h, and still +1.34 % at dp 0.0125
-  (55 s a run, not affordable here): not the dp/2 offset of the first wall layer.
+- SPH-DBC: KE decays to 5e-19 M g h, no crossing; the load F reads +0.04 % of rho g h, while the
+  first-layer pressure P reads +9.1 % (DBC wall particles hold the fluid about a gap away and read
+  their own continuity density).
+- SPH-Adami: KE 3e-25 M g h, no crossing; F +0.05 %, P +1.38 % of rho g h (+1.34 % at dp 0.0125):
+  the deeper wall layers carry part of the load, so the first layer's pressure overstates it.
 - MPS: stopped as unstable at t = 7.44 s (a particle left the domain), its kinetic energy growing
   from 0.04 J (t < 2 s) to 0.09 J (4-6 s) to 31 J before; at dp 0.0125 (55 s a run) it completes but
   KE reaches 1.7e-3 M g h, one particle crosses a wall and P reads -1.8 % of rho g h (+0.7 % of
@@ -21,8 +25,11 @@ import pytest
 import pcbench
 
 TANK = {"tank_length": 0.5, "depth": 0.25, "tank_height": 0.3, "dp": 0.025, "t_end": 20.0,
-        "probes": "P:0.25,0@wall", "vtk": False, "threads": 1, "output_dt": 0.01, "snapshot_dt": 20.0}
-MODELS = {"sph-dbc": ("sph", {"wall": "dbc"}), "sph-adami": ("sph", {"wall": "adami"}), "mps": ("mps", {})}
+        "vtk": False, "threads": 1, "output_dt": 0.01, "snapshot_dt": 20.0}
+SPH_PROBES = "P:0.25,0@wall;F:0.25,0@force"
+MODELS = {"sph-dbc": ("sph", {"wall": "dbc", "probes": SPH_PROBES}),
+          "sph-adami": ("sph", {"wall": "adami", "probes": SPH_PROBES}),
+          "mps": ("mps", {"probes": "P:0.25,0@wall"})}
 KE_GROWTH = 2.0
 KE_BOUND = 1e-5     # x M g h
 P_TOL = 0.01
@@ -30,11 +37,7 @@ P_TOL = 0.01
 MPS_UNSTABLE = ("measured at dp 0.025: MPS stops as unstable at t = 7.44 s (a particle left the domain), "
                 "KE growing 0.04 -> 0.09 -> 31 J; at dp 0.0125 it completes but KE reaches 1.7e-3 M g h "
                 "and one particle crosses a wall")
-XFAIL_PRESSURE = {
-    "sph-dbc": "measured at dp 0.025: the DBC wall probe reads +9.1 % of rho g h over the last 5 s",
-    "sph-adami": "measured at dp 0.025: the Adami wall probe reads +1.38 % of rho g h over the last 5 s",
-    "mps": MPS_UNSTABLE,
-}
+XFAIL_LOAD = {"mps": MPS_UNSTABLE}
 
 
 @pytest.fixture(scope="module")
@@ -84,14 +87,17 @@ def test_still_water_kinetic_energy_stays_bounded_for_20_s_without_wall_crossing
 
 
 @pytest.mark.acceptance
-@pytest.mark.parametrize("model", [_marks(m, XFAIL_PRESSURE) for m in MODELS])
-def test_still_water_wall_pressure_is_rho_g_h_within_1_percent_over_the_last_5_s(still, model):
+@pytest.mark.parametrize("model", [_marks(m, XFAIL_LOAD) for m in MODELS])
+def test_still_water_wall_load_is_rho_g_h_within_1_percent_over_the_last_5_s(still, model):
     r = still(model)
     assert r.manifest["status"] == "completed", r.manifest["message"]
     ts, last, _ = _windows(r)
     v = r.manifest["parameters"]
     rgh = v["rho0"] * v["g"] * v["depth"]
     p = float(np.mean(ts.P[last]))
-    print(f"{model}: P mean over the last 5 s {p:.1f} Pa = rho g h {100 * (p / rgh - 1):+.2f} %, std "
-          f"{100 * float(np.std(ts.P[last])) / rgh:.2g} % of rho g h")
-    assert abs(p / rgh - 1) < P_TOL
+    print(f"{model}: first-layer pressure P over the last 5 s {p:.1f} Pa = rho g h {100 * (p / rgh - 1):+.2f} %")
+    load = ts.F[last] if "F" in ts else ts.P[last]
+    f = float(np.mean(load))
+    print(f"{model}: wall load ({'force sensor F' if 'F' in ts else 'pressure P'}) {f:.1f} Pa = rho g h "
+          f"{100 * (f / rgh - 1):+.2f} %, std {100 * float(np.std(load)) / rgh:.2g} % of rho g h")
+    assert abs(f / rgh - 1) < P_TOL

@@ -143,6 +143,16 @@ void register_core(py::module_& m) {
             return py::make_tuple(full_by_id(ax, at, zero), full_by_id(ay, at, zero));
           }, "Prescribed acceleration (ax, ay) of every particle as the Adami wall uses it, by particle id "
              "(zero for fluid and removed particles).")
+      .def("wall_pair_forces", [](Solver& s) {
+            auto [fx, fy] = s.wall_pair_forces();
+            const auto at = index_by_id(s);
+            auto zero = [](std::size_t) { return 0.0; };
+            return py::make_tuple(full_by_id(fx, at, zero), full_by_id(fy, at, zero));
+          }, "Force (fx, fy) per unit width the fluid exerts on each wall particle through the method's "
+             "pair terms (SPH eq 23-24), by particle id (zero for fluid and removed particles).")
+      .def_property_readonly("has_wall_pair_forces", &Solver::has_wall_pair_forces,
+                             "Whether the method's pair forces balance pair by pair (SPH), so that "
+                             "wall_pair_forces is the wall load.")
       .def("set_parts_out_max", &Solver::set_parts_out_max, py::arg("fraction"),
            "Remove fluid particles that leave the domain; stop when more than this share of the fluid left "
            "(0 = stop at the first).")

@@ -91,6 +91,21 @@ class Solver {
   virtual std::vector<double> interpolate_pressure(const std::vector<double>& px,
                                                    const std::vector<double>& py) = 0;
 
+  /// Wall force sensor: the force (x, y) per unit width that the fluid exerts on each wall particle
+  /// through the method's pair terms, at the current state, in store order (zero for fluid). SPH:
+  /// pressure and artificial viscosity between fluid and wall (eq 23-24, the pair force
+  /// -m_i m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad W, equal and opposite on the pair). Summed
+  /// over every wall layer behind a stretch of wall face this is the load the method puts on that
+  /// stretch, which the first layer's pressure is not. The collision model's share
+  /// (collision_impulse) comes on top. Only for a method whose pair forces balance pair by pair:
+  /// MPS's eq 8 gradient with P_min acts on pressure differences, so its wall pair terms are no
+  /// load (they carry 7 % of the weight of still water); there the load is the wall pressure.
+  virtual std::pair<std::vector<double>, std::vector<double>> wall_pair_forces() {
+    throw std::logic_error("wall_pair_forces: this method's pair forces are not pairwise balanced; "
+                           "read the wall load from the wall pressure");
+  }
+  virtual bool has_wall_pair_forces() const { return false; }
+
   /// Kernel-summed fluid volume fraction phi(x) = sum_j (m_j / rho0) W(|x - x_j|, h) over fluid j
   /// (Wendland, eq 16, h = h_factor dp, h_factor <= sqrt 2): about 1 inside the water, 0.5 on its
   /// surface, 0 in air. Elevation gauges find where it crosses 0.5 along their line.

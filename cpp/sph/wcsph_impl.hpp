@@ -35,6 +35,39 @@ class WCSPH final : public Solver {
     });
   }
 
+  // The fluid's pair force on each wall particle i from its fluid neighbours j, with the terms of
+  // compute_rates (eq 23 pressure, eq 24 viscosity where wall_visc): F_i = -m_i m_j pf r_ij.
+  std::pair<std::vector<double>, std::vector<double>> wall_pair_forces() override {
+    sort_keeping_pressure();
+    equation_of_state();
+    if constexpr (kAdami) adami_wall_pressure();
+    const std::size_t n = s_.size();
+    std::vector<double> fx(n, 0.0), fy(n, 0.0);
+    const double h = p_.h, r2max = 4.0 * h * h, eta2 = 0.01 * h * h, r2min = 1e-18 * h * h;
+    const double alpha_h = p_.alpha * h;
+    const bool wall_visc = !kAdami || p_.wall_viscosity;
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (s_.kind[i] == FLUID) continue;
+      const double xi = s_.x[i], yi = s_.y[i], ri = s_.rho[i], pri = s_.p[i] / (ri * ri);
+      double sx = 0, sy = 0;
+      cells_.for_each_candidate(xi, yi, [&](std::size_t j) {
+        if (s_.kind[j] != FLUID) return;
+        const double dx = xi - s_.x[j], dy = yi - s_.y[j], r2 = dx * dx + dy * dy;
+        if (r2 >= r2max || r2 <= r2min) return;
+        const double rj = s_.rho[j], F = k_.F_any(std::sqrt(r2));
+        const double vdotr = (s_.vx[i] - s_.vx[j]) * dx + (s_.vy[i] - s_.vy[j]) * dy;
+        const double visc = wall_visc ? alpha_h * std::min(vdotr, 0.0) * (s_.cs[i] + s_.cs[j]) /
+                                            ((r2 + eta2) * (ri + rj)) : 0.0;
+        const double pf = (pri + s_.p[j] / (rj * rj) - visc) * F * s_.mass[j];
+        sx -= pf * dx; sy -= pf * dy;
+      });
+      fx[i] = s_.mass[i] * sx; fy[i] = s_.mass[i] * sy;
+    }
+    return {fx, fy};
+  }
+  bool has_wall_pair_forces() const override { return true; }
+
  protected:
   StepStatus take_step(double t_target) override {
     if (p_.integrator == Integrator::Verlet) step_verlet(t_target);

@@ -2,6 +2,8 @@
 
 - fluid: kernel-normalised fluid pressure at a point (Solver.interpolate_pressure, compiled);
 - wall: mean first-layer wall-particle pressure over a sensor footprint (probes.wall);
+- force: normal load per unit length of the fluid's pair forces on every wall layer behind a
+  stretch of face (Solver.wall_pair_forces, one compiled call per output; probes.wall);
 - eta: free-surface elevation gauge on a vertical line: the top-most height where the kernel-summed
   fluid fraction (Solver.fluid_fraction) crosses 0.5, by linear interpolation between samples
   dp/4 apart, minus the gauge point's y (so a gauge placed at the still level reads eta). A dry
@@ -20,7 +22,7 @@ import numpy as np
 
 from ..motion import group_frame, group_index
 from ..params import ParameterError
-from .wall import wall_sensors
+from .wall import force_sensors, wall_sensors
 
 GAUGE_KERNEL_H = 2.0 ** 0.5   # h / dp of the gauge's Wendland kernel (the SPH default, Table 1)
 
@@ -63,6 +65,7 @@ class ProbeSet:
                 group_index(geom, p["frame"])           # ParameterError for an unknown group
         self.fluid = [p for p in probes if p["on"] == "fluid"]
         self.walls = wall_sensors(probes, geom, dp, sensor_size, g)
+        self.forces = force_sensors(probes, geom, dp, sensor_size)
         lo, hi = gauge_range if gauge_range is not None else (geom.domain[2], geom.domain[3])
         self.gauges = []
         for p in probes:
@@ -73,7 +76,8 @@ class ProbeSet:
                                                f"gauge range [{lo:g}, {hi:g}] m")
             self.gauges.append(ElevationGauge(p["name"], p["x"], p["y"], lo, hi, p.get("frame")))
 
-    def read(self, solver, state: dict) -> dict:
+    def read(self, solver, state: dict, pair_forces: tuple | None = None) -> dict:
+        """Every probe's value; pair_forces: Solver.wall_pair_forces() if already computed."""
         values: dict[str, float] = {}
         if self.fluid:
             xs, ys = [], []
@@ -86,6 +90,11 @@ class ProbeSet:
         for w in self.walls:
             frame = group_frame(solver, self.geom, names[w.group]) if w.group >= 0 else None
             values[w.name] = w.read(state, frame) if frame is not None else w.read(state)
+        if self.forces:
+            fx, fy = pair_forces if pair_forces is not None else (np.asarray(a) for a in solver.wall_pair_forces())
+            for f in self.forces:
+                frame = group_frame(solver, self.geom, names[f.group]) if f.group >= 0 else None
+                values[f.name] = f.read(fx, fy, frame) if frame is not None else f.read(fx, fy)
         if self.gauges:
             lines, pts_x, pts_y = [], [], []
             for gg in self.gauges:
@@ -103,4 +112,4 @@ class ProbeSet:
         return {p["name"]: values[p["name"]] for p in self.probes}   # columns in the user's order
 
     def manifest(self) -> dict:
-        return {w.name: [int(i) for i in w.members] for w in self.walls}
+        return {w.name: [int(i) for i in w.members] for w in self.walls + self.forces}

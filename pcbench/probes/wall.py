@@ -1,4 +1,4 @@
-"""Wall pressure sensors: the mean pressure of the first-layer wall particles (kind WALL) whose
+"""Wall sensors. Pressure sensors (probe kind `wall`): the mean pressure of the first-layer wall particles (kind WALL) whose
 position lies within a footprint of length `sensor_size` along the wall, centred on the probe
 point (on the wall face), carried from the particle centres (dp/2 behind the face) to the face
 by the force balance of thesis eq 58: P_face = P_w + rho_w (g - a_w) . (r_face - r_w), with the
@@ -6,7 +6,14 @@ lever turned with the wall's rotation and a_w the wall's prescribed acceleration
 bottom sensor reads rho g dp/2 high (2 % at dp = 0.02 m, depth 0.5 m). Members are chosen once
 from the initial geometry by particle id, so a sensor on a moving wall group moves with it. The wall direction at the point is the principal
 axis of the first-layer wall particles within 3 dp (robust on straight walls; at a corner pick a
-point at least sensor_size/2 + dp away from it)."""
+point at least sensor_size/2 + dp away from it).
+
+Force sensors (probe kind `force`): the force the fluid exerts through the method's pair terms
+(Solver.wall_pair_forces) on every wall particle, all layers, behind the same stretch of face,
+its component along the wall normal (out of the fluid) divided by the stretch's length (the
+first-layer members times dp): a pressure-equivalent load. The first layer's pressure is not the
+load the method puts on the wall (the deeper layers carry part of it); this is.
+The collision model's share of the load is not in it (see collision_impulse)."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -42,6 +49,22 @@ class WallSensor:
         return float(np.mean(state["p"][self.members]))
 
 
+@dataclass
+class ForceSensor:
+    name: str
+    x: float
+    y: float
+    members: np.ndarray    # ids of every wall particle (any layer) behind the stretch of face
+    normal: np.ndarray     # unit normal out of the fluid into the wall, at t = 0
+    length: float          # stretch of face (m): first-layer members times dp
+    group: int = -1
+
+    def read(self, fx: np.ndarray, fy: np.ndarray, frame: Frame = LAB) -> float:
+        """Normal load per unit length (Pa) on the stretch: sum of the members' pair forces . n / length."""
+        nx, ny = frame.rotate(self.normal[0], self.normal[1])
+        return float((np.sum(fx[self.members]) * nx + np.sum(fy[self.members]) * ny) / self.length)
+
+
 def _footprint(gx: np.ndarray, gy: np.ndarray, px: float, py: float, size: float, dp: float):
     d2 = (gx - px) ** 2 + (gy - py) ** 2
     near = np.flatnonzero(d2 <= (3.0 * dp) ** 2)
@@ -60,7 +83,7 @@ def _footprint(gx: np.ndarray, gy: np.ndarray, px: float, py: float, size: float
     sel = np.flatnonzero((np.abs(along) <= 0.5 * size + tol) & (np.abs(across) <= dp + tol))
     # lever r_face - r_w: the normal component of (probe point - particle), the point on the face
     lever = np.outer(-across[sel], n)
-    return sel, lever
+    return sel, lever, t, n
 
 
 def wall_sensors(probes: list[dict], geom, dp: float, sensor_size: float, g: float = 9.81) -> list[WallSensor]:
@@ -73,10 +96,39 @@ def wall_sensors(probes: list[dict], geom, dp: float, sensor_size: float, g: flo
     for p in probes:
         if p.get("on", "fluid") != "wall":
             continue
-        sel, lever = _footprint(gx, gy, p["x"], p["y"], size, dp)
+        sel, lever, _, _ = _footprint(gx, gy, p["x"], p["y"], size, dp)
         if sel.size == 0:
             raise ParameterError("probes", f"wall probe {p['name']} at ({p['x']}, {p['y']}): no "
                                            f"first-layer wall particle within a footprint of {size:g} m")
         groups = np.unique(geom.group[first[sel]])
         out.append(WallSensor(p["name"], p["x"], p["y"], first[sel], lever, g, int(groups[0])))
+    return out
+
+
+def force_sensors(probes: list[dict], geom, dp: float, sensor_size: float) -> list[ForceSensor]:
+    """Build the force sensors of the probes with on == 'force': the first-layer footprint as for a
+    pressure sensor, then every wall particle of the same group within the footprint's stretch
+    along the wall and up to 6 dp behind the face (beyond the reach of any fluid kernel)."""
+    size = sensor_size if sensor_size > 0 else 2.0 * dp
+    first = np.flatnonzero(geom.kind == WALL)
+    walls = np.flatnonzero(geom.kind != 0)
+    gx, gy = geom.x[first], geom.y[first]
+    out = []
+    for p in probes:
+        if p.get("on", "fluid") != "force":
+            continue
+        sel, _, t, n = _footprint(gx, gy, p["x"], p["y"], size, dp)
+        if sel.size == 0:
+            raise ParameterError("probes", f"force probe {p['name']} at ({p['x']}, {p['y']}): no "
+                                           f"first-layer wall particle within a footprint of {size:g} m")
+        rel = np.column_stack([gx[sel] - p["x"], gy[sel] - p["y"]])
+        if np.median(rel @ n) < 0:
+            n = -n                                   # n points from the face into the wall
+        group = int(np.unique(geom.group[first[sel]])[0])
+        rel = np.column_stack([geom.x[walls] - p["x"], geom.y[walls] - p["y"]])
+        along, depth = rel @ t, rel @ n
+        tol = 1e-9 * dp
+        members = walls[(np.abs(along) <= 0.5 * size + tol) & (depth >= -tol) & (depth <= 6.0 * dp)
+                        & (geom.group[walls] == group)]
+        out.append(ForceSensor(p["name"], p["x"], p["y"], members, n, sel.size * dp, group))
     return out
