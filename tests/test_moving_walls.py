@@ -105,6 +105,8 @@ def _motion_file(tmp_path, accel: float, ramp: float, t_end: float, v0: float = 
     return path
 
 
+FORCE_TOL = 0.02   # horizontal wall load of the accelerated tank against M a
+
 TANK = dict(dp=0.02, tank_length=0.4, tank_height=0.32, depth=0.16, amplitude=0.0, threads=1,
             vtk=False, output_dt=0.01, snapshot_dt=0.5, c0=15.0,
             probes="g1:0.1,0.16@eta~tank;g2:0.3,0.16@eta~tank;P_bottom:0.2,0@wall")
@@ -123,6 +125,14 @@ def test_tank_under_constant_acceleration_tilts_surface_to_a_over_g_within_5pct(
     print(f"{method}: tan(theta) = {tilt:.4f}, a/g = {a / G:.4f}, error {tilt / (a / G) - 1:+.3%}")
     assert abs(tilt / (a / G) - 1) < TILT_TOL
     assert late.crossed_walls.max() == 0
+    if method == "sph":  # Newton: the walls push the water with M a; the force sensor sees it back
+        v = r.manifest["parameters"]
+        mass = v["rho0"] * r.manifest["particles"]["fluid"] * v["dp"] ** 2
+        j = late.collision_impulse_x_tank.to_numpy()
+        fx = float(late.wall_pair_force_x_tank.mean()) + (j[-1] - j[0]) / (late.t.iloc[-1] - late.t.iloc[0])
+        print(f"{method}: tank's horizontal load (force sensor + collision) {fx:.2f} N/m vs -M a "
+              f"{-mass * a:.2f}, error {-fx / (mass * a) - 1:+.3%}")
+        assert abs(-fx / (mass * a) - 1) < FORCE_TOL
 
 
 @pytest.mark.acceptance

@@ -184,9 +184,10 @@ def test_buchner_p1_first_impact_time_within_5pct(buchner_p1):
 @pytest.mark.xfail(strict=True, reason="measured, no code error: time-mean P1 at y = 0.16 m over tstar "
                    "[3, 5] is 0.308 (dp 0.02) and 0.314 (dp 0.01) vs 0.546, and for every variant tried "
                    "(alpha 0.01-0.2, delta 0/0.1, c0 50/100, Wendland/cubic, h = 1.41/2 dp, Verlet/PC, "
-                   "collision on/off). The load is right: the wall force (pressure 817 N/m plus the "
-                   "collision model's 90 N/m at dp 0.02; 766 + 39 at dp 0.01) is 1.03 and 0.90 of the "
-                   "control-volume balance (flux - dM/dt = 881 / 890 N/m), the inflow at x = 3 m is within "
+                   "collision on/off). The load is right: the force sensor on the wall plus the collision "
+                   "model's share (816 + 90 N/m at dp 0.02, 785 + 39 at dp 0.01, 875 + 8 at dp 0.005) is "
+                   "1.03, 0.93 and 0.995 of the control-volume balance (flux - dM/dt = 881, 890, 886 N/m), "
+                   "the inflow at x = 3 m is within "
                    "13 % of Ritter's velocity and 9 % of his depth, and the scheme loses 4 % (dp 0.02) and "
                    "1 % (dp 0.01) of the released energy before the front meets the wall; a 2D flow with "
                    "that load has it low on the wall (profile in the report: 0.49 at 0.12 m, 0.31 at "
@@ -204,9 +205,11 @@ def test_buchner_p1_at_0p2H_mean_pressure_tstar_3_to_5_within_20pct(buchner_p1):
 
 
 # ---------------------------------------------------------------- the run-up's wall load
-# Over tstar in [3, 5] the wall force per unit width (the downstream-wall pressure integral plus
-# the collision model's impulse rate into that wall) must equal the horizontal momentum balance of
-# the control volume between x = 3 m and the wall (flux - dM/dt; pcbench.analysis.momentum).
+# Over tstar in [3, 5] the wall load per unit width must equal the horizontal momentum balance of
+# the control volume between x = 3 m and the wall (flux - dM/dt; pcbench.analysis.momentum). The
+# load is the force sensor's for SPH (the fluid's pair forces on every layer of the downstream
+# wall) and the pressure integral's for MPS, each plus the collision model's impulse rate into
+# that wall.
 
 def _runup(run):
     v = run.manifest["parameters"]
@@ -225,8 +228,9 @@ def buchner_mps(tmp_path_factory):
 
 
 def _print_runup(name, m):
-    print(f"\n{name}: wall force {m['wall_force']:.0f} N/m (pressure {m['wall_force_pressure']:.0f} + collision "
-          f"{m['wall_force_collision']:.0f}) vs balance {m['balance']:.0f} (ratio {m['ratio']:.3f}); inflow "
+    print(f"\n{name}: wall load {m['wall_load']:.0f} N/m (first-layer pressure {m['wall_force_pressure']:.0f}, "
+          f"force sensor {m['wall_load_pair'] - m['wall_force_collision']:.0f}, collision "
+          f"{m['wall_force_collision']:.0f}) vs balance {m['balance']:.0f} (ratio {m['ratio_load']:.3f}); inflow "
           f"u {m['velocity']:.2f} vs Ritter {m['velocity_ritter']:.2f} m/s, depth {m['depth']:.3f} vs "
           f"{m['depth_ritter']:.3f} m; run-up {m['runup']:.2f} m; energy lost before impact "
           f"{100 * m['energy_loss']:.1f} %")
@@ -234,18 +238,38 @@ def _print_runup(name, m):
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-def test_buchner_sph_adami_wall_force_matches_control_volume_balance_within_10pct(buchner_p1):
+def test_buchner_sph_adami_wall_load_matches_control_volume_balance_within_10pct(buchner_p1):
     m = _runup(buchner_p1["run"])
     _print_runup("SPH-Adami dp 0.02", m)
-    assert abs(m["ratio"] - 1.0) < 0.10
+    assert abs(m["ratio_load"] - 1.0) < 0.10
+
+
+@pytest.fixture(scope="module")
+def buchner_dbc(tmp_path_factory):
+    """SPH-DBC on Buchner at dp = 0.02 to tstar 5.2, otherwise as buchner_p1."""
+    r = pcbench.run("buchner", out=tmp_path_factory.mktemp("bu-dbc"), dp=0.02, t_end=5.2 / np.sqrt(G / 0.6),
+                    wall="dbc", collision_a=0.8, collision_b=0.2, delta=0.1, alpha=0.05,
+                    max_density_deviation=0.5, threads=1, vtk=False, snapshot_dt=1.0)
+    assert r.ok, r.manifest["message"]
+    return r
 
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-def test_buchner_mps_wall_force_matches_control_volume_balance_within_10pct(buchner_mps):
+def test_buchner_sph_dbc_force_sensor_matches_control_volume_balance_within_10pct(buchner_dbc):
+    # the DBC wall particles' own pressure is no load (13.5 x the balance at dp 0.02); the pair
+    # forces on them are
+    m = _runup(buchner_dbc)
+    _print_runup("SPH-DBC dp 0.02", m)
+    assert abs(m["ratio_load"] - 1.0) < 0.10
+
+
+@pytest.mark.acceptance
+@pytest.mark.slow
+def test_buchner_mps_wall_load_matches_control_volume_balance_within_10pct(buchner_mps):
     m = _runup(buchner_mps)
     _print_runup("MPS dp 0.02", m)
-    assert abs(m["ratio"] - 1.0) < 0.10
+    assert abs(m["ratio_load"] - 1.0) < 0.10
 
 
 @pytest.mark.acceptance
@@ -278,18 +302,21 @@ def test_buchner_mps_loses_under_5pct_of_the_released_energy_before_impact(buchn
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured: MPS wall force over tstar [3, 5] is 0.70 (dp 0.02: 636 "
-                   "vs 907 N/m), 0.86 (dp 0.01: 691 vs 805) and 1.11 (dp 0.005: 971 vs 874) of SPH-Adami's. "
-                   "At dp 0.02 both match their own control-volume balance within 4 %, so neither misreads "
-                   "its wall: MPS carries less momentum to the wall (inflow 1.68 m/s against SPH 2.50 and "
-                   "Ritter 2.86, impact at tstar 3.27 against 2.57 and the experiment's 2.51) because it "
-                   "dissipates a quarter of the released energy on the way (test above). Its balance "
-                   "converges towards SPH's (0.70, 0.76, 0.88 of it at dp 0.02, 0.01, 0.005) while its "
-                   "wall pressure overshoots its own balance at dp 0.005 (ratio 1.24)")
-def test_buchner_mps_wall_force_within_10pct_of_sph_adami(buchner_p1, buchner_mps):
+@pytest.mark.xfail(strict=True, reason="measured: MPS wall load over tstar [3, 5] (pressure integral plus "
+                   "collision) is 0.70 (dp 0.02: 636 vs 906 N/m), 0.84 (dp 0.01: 691 vs 824) and 1.10 "
+                   "(dp 0.005: 971 vs 882) of SPH-Adami's (force sensor plus collision; SPH-DBC's 843, 836, "
+                   "840 agree with it and with their balance within 3.3 %). At dp 0.02 MPS matches its own "
+                   "control-volume balance within 4 %: it carries less momentum to the wall (inflow "
+                   "1.68 m/s against SPH 2.50 and Ritter 2.86, impact at tstar 3.27 against 2.57 and the "
+                   "experiment's 2.51) because it dissipates a quarter of the released energy on the way "
+                   "(test above). Its balance converges towards SPH's (0.70, 0.76, 0.88 of it at dp 0.02, "
+                   "0.01, 0.005) while its wall pressure overshoots its own balance at dp 0.005 (ratio "
+                   "1.24; samples spread 451-1503 N/m, p10-p90): MPS has no pairwise wall force to read "
+                   "instead (its P_min gradient acts on pressure differences)")
+def test_buchner_mps_wall_load_within_10pct_of_sph_adami(buchner_p1, buchner_mps):
     sph, mps = _runup(buchner_p1["run"]), _runup(buchner_mps)
-    print(f"\nMPS / SPH-Adami wall force dp 0.02: {mps['wall_force'] / sph['wall_force']:.3f}")
-    assert abs(mps["wall_force"] / sph["wall_force"] - 1.0) < 0.10
+    print(f"\nMPS / SPH-Adami wall load dp 0.02: {mps['wall_load'] / sph['wall_load']:.3f}")
+    assert abs(mps["wall_load"] / sph["wall_load"] - 1.0) < 0.10
 
 
 # ---------------------------------------------------------------- MPS reads its wall pressure

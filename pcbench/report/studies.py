@@ -466,13 +466,14 @@ def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> Non
         if r.timeseries["t"].iloc[-1] < 5.0 * T:
             continue
         m = runup_summary(r.timeseries, v, 3.0 * T, 5.0 * T)
-        by_dp.setdefault(v["dp"], {})[_label(r)] = m["wall_force"]
-        rows.append([_label(r), f"{v['dp']:g}", f"{m['wall_force_pressure']:.0f}", f"{m['wall_force_collision']:.0f}",
-                     f"{m['wall_force']:.0f}", f"{m['balance']:.0f}", f"{m['ratio']:.3f}",
+        by_dp.setdefault(v["dp"], {})[_label(r)] = m["wall_load"]
+        pair = f"{m['wall_load_pair'] - m['wall_force_collision']:.0f}" if np.isfinite(m["wall_load_pair"]) else "-"
+        rows.append([_label(r), f"{v['dp']:g}", f"{m['wall_force_pressure']:.0f}", pair, f"{m['wall_force_collision']:.0f}",
+                     f"{m['wall_load']:.0f}", f"{m['balance']:.0f}", f"{m['ratio_load']:.3f}",
                      f"{m['depth']:.3f} / {m['depth_ritter']:.3f}", f"{m['velocity']:.2f} / {m['velocity_ritter']:.2f}",
                      f"{m['runup']:.2f}", f"{100 * m['energy_loss']:.1f}"])
-        sec.thresholds.append(Threshold(f"{_label(r)} dp {v['dp']:g}: |wall force / control-volume balance - 1|",
-                                        abs(m["ratio"] - 1.0), 0.10))
+        sec.thresholds.append(Threshold(f"{_label(r)} dp {v['dp']:g}: |wall load / control-volume balance - 1|",
+                                        abs(m["ratio_load"] - 1.0), 0.10))
         if m["profile_y"].size:
             ax.plot(m["profile_p"] / (v["rho0"] * v["g"] * H), m["profile_y"] / H, ".-", lw=0.8, ms=3,
                     label=f"{_label(r)} dp {v['dp']:g}")
@@ -488,19 +489,22 @@ def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> Non
     _finish(fig, ax, sec, report, "buchner_wall_profile.png",
             "Downstream-wall pressure profile, time mean over the run-up plateau, every model (axis cut at "
             "1.5: the DBC wall particles' own pressure, 6 to 12 rho g H low on the wall at dp 0.02, is not "
-            "the load; their wall-force ratio in the table says how far off it is).")
+            "the load; the force sensor in the table is).")
     sec.tables.append(Table(
-        "Run-up wall load, t sqrt(g/H) in [3, 5] (N/m): the pressure integral, the collision model's share "
-        "(the impulse it takes from the fluid into the wall, not seen by pressure sensors) and their sum, "
-        "against the control-volume balance flux - dM/dt at the control section; inflow depth and velocity "
+        "Run-up wall load, t sqrt(g/H) in [3, 5] (N/m): the first-layer pressure integral; the force "
+        "sensor (SPH: the fluid's pair forces on every layer of the wall, eq 23-24; MPS has none, its "
+        "pressure gradient acting on pressure differences); the collision model's share (the impulse it "
+        "takes from the fluid into the wall, not seen by either); the load = sensor (SPH) or pressure "
+        "(MPS) plus collision, against the control-volume balance flux - dM/dt at the control section "
+        "(ratio = load / balance); inflow depth and velocity "
         "against Ritter; mean run-up height; energy lost before the front met the wall (% of the potential "
         "energy released)",
-        ["run", "dp", "pressure", "collision", "wall force", "balance", "ratio", "depth / Ritter (m)",
+        ["run", "dp", "pressure", "force sensor", "collision", "load", "balance", "ratio", "depth / Ritter (m)",
          "velocity / Ritter (m/s)", "run-up (m)", "energy lost (%)"], rows))
     for dp, forces in sorted(by_dp.items()):
         sph = next((f for k, f in forces.items() if k.startswith("SPH-ADAMI")), None)
         if sph and "MPS" in forces:
-            sec.thresholds.append(Threshold(f"dp {dp:g}: |MPS wall force / SPH-Adami wall force - 1|",
+            sec.thresholds.append(Threshold(f"dp {dp:g}: |MPS wall load / SPH-Adami wall load - 1|",
                                             abs(forces["MPS"] / sph - 1.0), 0.10))
 
 
