@@ -113,20 +113,30 @@ def test_wave_height_decays_at_most_10pct_over_three_wavelengths(linear_runs, T)
 # ------------------------------------------------------------------ reflection by the far end
 T_R, H_R = 1.5, 0.03
 GAUGES_R = (1.6, 2.2)       # dx / L = 0.25 (Goda & Suzuki: 0.05 < dx / L < 0.45)
+ARRAY_R = (0.0, 0.1, 0.25, 0.4, 0.5)   # five gauges from x = 1.4 m, in wavelengths
 REFLECT_END = 12.0
 
 
 def _reflection(tmp_path, end, **kw):
-    probes = f"G1:{GAUGES_R[0]},{DEPTH}@eta;G2:{GAUGES_R[1]},{DEPTH}@eta"
+    """Kr by least squares over five gauges (Mansard & Funke 1980, 1.4 m + (0 .. 0.5) L). Two
+    gauges (Goda & Suzuki, GAUGES_R) are printed beside it: in this coarse flume they are noisy
+    (measured at dp 0.02 with no reflector within the window, a 12 m flume: two gauges Kr 0.017,
+    five 0.018 over t <= 12 s; 0.035 and 0.027 over t <= 15 s)."""
+    L = waves.wavelength(T_R, DEPTH)
+    xs = 1.4 + np.array(ARRAY_R) * L
+    probes = f"G1:{GAUGES_R[0]},{DEPTH}@eta;G2:{GAUGES_R[1]},{DEPTH}@eta;" + \
+        ";".join(f"M{i}:{x:.4f},{DEPTH}@eta" for i, x in enumerate(xs))
     r = _run(tmp_path, end, period=T_R, wave_height=H_R, end=end, flume_length=3.0, probes=probes,
              t_end=REFLECT_END, **kw)
     cg = waves.group_velocity(T_R, DEPTH)
     t_start = (2.0 + 2.0) * T_R + (2 * 3.0 - GAUGES_R[0]) / cg    # reflected train established
     ts = r.timeseries
-    res = waves.goda_suzuki(ts["t"], ts["G1"], ts["G2"], GAUGES_R[1] - GAUGES_R[0], DEPTH, T=T_R,
+    two = waves.goda_suzuki(ts["t"], ts["G1"], ts["G2"], GAUGES_R[1] - GAUGES_R[0], DEPTH, T=T_R,
                             t_start=t_start, t_end=REFLECT_END)
-    print(f"end = {end}: Kr = {res.Kr:.3f}, H_incident = {res.H_incident:.4f} m, "
-          f"H_reflected = {res.H_reflected:.4f} m over t = [{t_start:.2f}, {REFLECT_END}] s")
+    res = waves.separate_waves(ts["t"], [ts[f"M{i}"] for i in range(xs.size)], xs, DEPTH, T=T_R,
+                               t_start=t_start, t_end=REFLECT_END)
+    print(f"end = {end}: Kr = {res.Kr:.3f} (five gauges; two gauges {two.Kr:.3f}), H_incident = "
+          f"{res.H_incident:.4f} m, H_reflected = {res.H_reflected:.4f} m over t = [{t_start:.2f}, {REFLECT_END}] s")
     return res
 
 
@@ -136,12 +146,9 @@ def test_solid_end_wall_reflects_at_least_80pct(tmp_path):
 
 
 @pytest.mark.acceptance
-@pytest.mark.xfail(strict=True, reason="measured at dp 0.02, zone 1.5 L, sigma_max 10/s: Kr = 0.087 over "
-                   "t = [9.4, 12] s. With the case's zone of 2 L: 0.055 (sigma_max 10/s), 0.046 (5/s), "
-                   "0.041 (3/s), 0.051 (2.93/s; 0.054 over t = [9.4, 15] s): a reflected height of about "
-                   "1.4 mm against 26 mm incident is near the estimate's noise at this resolution")
 def test_damping_zone_reflects_at_most_5pct(tmp_path):
-    assert _reflection(tmp_path, "damping", damping_length=1.5 * waves.wavelength(T_R, DEPTH)).Kr <= KR_DAMPING
+    # the case's zone: two wavelengths, sigma_max 10/s
+    assert _reflection(tmp_path, "damping").Kr <= KR_DAMPING
 
 
 @pytest.mark.acceptance

@@ -283,6 +283,55 @@ def test_mansard_funke_bichromatic_energy_reflection_and_per_frequency_amplitude
         assert _rel(abs(r.Z_incident[j]), a) < 0.01
 
 
+def _decaying(t, x, Kr, delta, x0, phi=0.7):
+    """Incident a exp(-delta (x - x0)) cos(kx - wt) plus reflected Kr a exp(+delta (x - x0))
+    cos(kx + wt + phi): both lose amplitude at delta [1/m] along their way."""
+    k, w = waves.dispersion_wavenumber(T_REG, H_DEPTH), 2 * np.pi / T_REG
+    d = x - x0
+    return A_INC * np.exp(-delta * d) * np.cos(k * x - w * t) + \
+        Kr * A_INC * np.exp(delta * d) * np.cos(k * x + w * t + phi)
+
+
+@pytest.mark.parametrize("Kr", [0.0, 0.05, 0.5])
+def test_decaying_separation_recovers_reflection_and_decay_rate_within_1pct(Kr):
+    # a flume losing 4.3 % of height over a quarter wavelength (the coarse SPH flume's rate)
+    L = waves.wavelength(T_REG, H_DEPTH)
+    delta = 0.07
+    xs = 1.6 + np.array([0.0, 0.1, 0.25, 0.4, 0.5]) * L
+    t = np.arange(0.0, 30 * T_REG, 0.01)
+    r = waves.separate_waves(t, [_decaying(t, x, Kr, delta, xs[0]) for x in xs], xs, H_DEPTH, decay="fit",
+                             T=T_REG)
+    print(f"Kr {Kr}: fitted Kr {r.Kr:.4f}, decay {r.decay:.4f} 1/m (true {delta})")
+    assert abs(r.Kr - Kr) < 0.01 * max(Kr, 1.0)
+    if Kr > 0:
+        assert _rel(r.Kr, Kr) < 0.01
+    assert _rel(r.decay, delta) < 0.01
+    assert _rel(r.H_incident, 2 * A_INC) < 0.01
+    # two-gauge separation that ignores the decay reads a reflection where there is none
+    dx = 0.25 * L
+    gs = waves.goda_suzuki(t, _decaying(t, xs[0], 0.0, delta, xs[0]), _decaying(t, xs[0] + dx, 0.0, delta, xs[0]),
+                           dx, H_DEPTH, T=T_REG)
+    eps = 1 - np.exp(-delta * dx)
+    print(f"Goda-Suzuki on a decaying wave without reflection: Kr {gs.Kr:.4f} (estimate eps/2 = {eps / 2:.4f})")
+    assert abs(gs.Kr - eps / 2) < 0.2 * eps / 2
+
+
+@pytest.mark.parametrize("Kr", [0.0, 0.3, 0.9])
+def test_five_gauge_least_squares_recovers_reflection_coefficient_within_1pct(Kr):
+    L = waves.wavelength(T_REG, H_DEPTH)
+    xs = 1.4 + np.array([0.0, 0.1, 0.25, 0.4, 0.5]) * L
+    t = np.arange(0.0, 29.9, 0.01)
+    r = waves.separate_waves(t, [_standing(t, x, Kr) for x in xs], xs, H_DEPTH, T=T_REG)
+    _assert_separation(r, Kr, 2 * A_INC)
+    assert r.decay == 0.0
+
+
+def test_decay_fit_needs_three_gauges():
+    t = np.arange(0.0, 30 * T_REG, 0.01)
+    with pytest.raises(ValueError, match="three gauges"):
+        waves.separate_waves(t, [_standing(t, 0.0, 0.3), _standing(t, 0.3, 0.3)], [0.0, 0.3], H_DEPTH, decay="fit")
+
+
 def test_goda_suzuki_rejects_half_wavelength_spacing():
     L = waves.wavelength(T_REG, H_DEPTH)
     t = np.arange(0.0, 30 * T_REG, 0.01)

@@ -300,7 +300,9 @@ class ReflectionAnalysis:
     energy (equals 2 a for a regular wave of amplitude a; for an irregular sea the spectral
     height is Hm0 = 4 sqrt(m0)). Kr = sqrt(m0_reflected / m0_incident) = H_reflected / H_incident.
     Z_* are complex amplitudes per frequency: eta_I(x, t) = Re[Z_incident exp(i(omega t - k x))],
-    eta_R(x, t) = Re[Z_reflected exp(i(omega t + k x))], x from the first gauge.
+    eta_R(x, t) = Re[Z_reflected exp(i(omega t + k x))], x from the first gauge; with a decay
+    rate delta [1/m] the incident amplitude carries exp(-delta x), the reflected exp(+delta x),
+    both referred to the first gauge.
     """
     H_incident: float
     H_reflected: float
@@ -312,6 +314,7 @@ class ReflectionAnalysis:
     Z_incident: np.ndarray
     Z_reflected: np.ndarray
     skipped_frequencies: np.ndarray
+    decay: float = 0.0
 
     @property
     def Hm0_incident(self) -> float:
@@ -322,15 +325,9 @@ class ReflectionAnalysis:
         return float(4.0 * np.sqrt(self.m0_reflected))
 
 
-def _separate(t, etas, xs, h, f_band, T, t_start, t_end, g, singular_margin):
-    """Least-squares split of P >= 2 gauge spectra into incident and reflected components.
-
-    At each frequency Zhat_p = Z_I exp(-i k x_p) + Z_R exp(+i k x_p) (Goda & Suzuki 1976 for
-    P = 2, Mansard & Funke 1980 for P = 3); the normal equations are
-    [[P, s], [conj(s), P]] [Z_I, Z_R] = [sum e^{ikx} Zhat, sum e^{-ikx} Zhat], s = sum e^{2ikx}.
-    Frequencies with |s| / P > cos(singular_margin pi) are skipped (ill-conditioned; for two
-    gauges: k dx within singular_margin pi of n pi, Goda & Suzuki 1976).
-    """
+def _spectra(t, etas, T, t_start, t_end, f_band, h, g):
+    """Window, uniform resampling, integer number of periods (T) and FFT of the gauge records;
+    the complex amplitudes Zhat (gauges, frequencies) and wavenumbers of the analysis band."""
     t, etas = _window(t, etas, t_start, t_end)
     t, etas = _uniform(t, etas)
     dt = t[1] - t[0]
@@ -341,7 +338,6 @@ def _separate(t, etas, xs, h, f_band, T, t_start, t_end, g, singular_margin):
             raise ValueError("the time window is shorter than one period T")
         n = min(n, int(round(n_periods * T / dt)))
     eta = np.array([e[:n] - e[:n].mean() for e in etas])
-    xs = np.asarray(xs, dtype=float)
     X = np.fft.rfft(eta, axis=1)
     f = np.fft.rfftfreq(n, dt)
     Zhat = 2.0 * X / n                            # eta = Re[Zhat exp(i omega t)] per bin
@@ -354,18 +350,65 @@ def _separate(t, etas, xs, h, f_band, T, t_start, t_end, g, singular_margin):
         f_band = (0.5 * f_peak, 1.5 * f_peak)
     band = (f > 0) & (f >= f_band[0]) & (f <= f_band[1]) & (f < 0.5 / dt)
     k = np.asarray(dispersion_wavenumber(1.0 / f[band], h, g)).reshape(-1)
-    e = np.exp(1j * np.outer(k, xs))              # (frequencies, gauges): e^{+ikx}
-    P = xs.size
-    s = np.sum(e ** 2, axis=1)
-    ok = np.abs(s) / P <= np.cos(singular_margin * np.pi)
+    return f, band, k, Zhat[:, band].T, f_band   # Zb: (frequencies, gauges)
+
+
+def _split(k, xs, Zb, decay, singular_margin):
+    """Per-frequency least squares Zhat_p = Z_I a_p + Z_R b_p with a_p = exp(-i kappa x_p),
+    b_p = exp(+i kappa x_p), kappa = k - i decay: both waves lose amplitude at `decay` [1/m]
+    along their direction of travel (decay 0: Goda & Suzuki 1976, Mansard & Funke 1980).
+    Normal equations [[a^H a, a^H b], [b^H a, b^H b]] [Z_I, Z_R] = [a^H Z, b^H Z]; frequencies
+    whose two basis vectors are within cos(singular_margin pi) of parallel are skipped.
+    Returns Z_I, Z_R, the mask of kept frequencies and the residual sum |Z - fit|^2."""
+    kappa = k - 1j * decay
+    a = np.exp(-1j * np.outer(kappa, xs))         # (frequencies, gauges)
+    b = np.exp(+1j * np.outer(kappa, xs))
+    aa = np.sum(np.abs(a) ** 2, axis=1)
+    bb = np.sum(np.abs(b) ** 2, axis=1)
+    ab = np.sum(np.conj(a) * b, axis=1)
+    ok = np.abs(ab) / np.sqrt(aa * bb) <= np.cos(singular_margin * np.pi)
     if not np.any(ok):
         raise ValueError("no frequency in the band is resolvable with these gauge spacings")
-    Zb = Zhat[:, band].T                          # (frequencies, gauges)
-    r_i = np.sum(e * Zb, axis=1)
-    r_r = np.sum(np.conj(e) * Zb, axis=1)
-    det = P ** 2 - np.abs(s) ** 2
-    Z_I = ((P * r_i - s * r_r) / det)[ok]
-    Z_R = ((P * r_r - np.conj(s) * r_i) / det)[ok]
+    ra = np.sum(np.conj(a) * Zb, axis=1)
+    rb = np.sum(np.conj(b) * Zb, axis=1)
+    det = aa * bb - np.abs(ab) ** 2
+    Z_I = (bb * ra - ab * rb) / det
+    Z_R = (aa * rb - np.conj(ab) * ra) / det
+    resid = float(np.sum(np.abs(Zb - Z_I[:, None] * a - Z_R[:, None] * b)[ok] ** 2))
+    return Z_I, Z_R, ok, resid
+
+
+def _fit_decay(k, xs, Zb, singular_margin):
+    """The decay rate [1/m] that minimises the least-squares residual (needs >= 3 gauges): a
+    scan over [0, 5 / span] (span: the gauges' extent), refined by golden section."""
+    span = float(np.ptp(xs))
+    grid = np.linspace(0.0, 5.0 / span, 101)
+    res = [_split(k, xs, Zb, d, singular_margin)[3] for d in grid]
+    i = int(np.argmin(res))
+    lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
+    r = 0.5 * (np.sqrt(5.0) - 1.0)
+    for _ in range(60):
+        c, d = hi - r * (hi - lo), lo + r * (hi - lo)
+        if _split(k, xs, Zb, c, singular_margin)[3] <= _split(k, xs, Zb, d, singular_margin)[3]:
+            hi = d
+        else:
+            lo = c
+    return 0.5 * (lo + hi)
+
+
+def _separate(t, etas, xs, h, f_band, T, t_start, t_end, g, singular_margin, decay=0.0):
+    """Least-squares split of P >= 2 gauge spectra into incident and reflected components
+    (_split per frequency); decay 'fit' estimates the decay rate first (P >= 3)."""
+    xs = np.asarray(xs, dtype=float)
+    f, band, k, Zb, f_band = _spectra(t, etas, T, t_start, t_end, f_band, h, g)
+    if isinstance(decay, str):
+        if decay != "fit":
+            raise ValueError(f"decay must be a rate in 1/m or 'fit', not {decay!r}")
+        if xs.size < 3:
+            raise ValueError("fitting the decay needs at least three gauges")
+        decay = _fit_decay(k, xs, Zb, singular_margin)
+    Z_I, Z_R, ok, _ = _split(k, xs, Zb, float(decay), singular_margin)
+    Z_I, Z_R = Z_I[ok], Z_R[ok]
     m0_I = float(0.5 * np.sum(np.abs(Z_I) ** 2))  # variance of each component: |Z|^2 / 2
     m0_R = float(0.5 * np.sum(np.abs(Z_R) ** 2))
     return ReflectionAnalysis(
@@ -373,7 +416,7 @@ def _separate(t, etas, xs, h, f_band, T, t_start, t_end, g, singular_margin):
         Kr=float(np.sqrt(m0_R / m0_I)) if m0_I > 0 else float("nan"),
         m0_incident=m0_I, m0_reflected=m0_R, f_band=(float(f_band[0]), float(f_band[1])),
         frequencies=f[band][ok], Z_incident=Z_I, Z_reflected=Z_R,
-        skipped_frequencies=f[band][~ok])
+        skipped_frequencies=f[band][~ok], decay=float(decay))
 
 
 def goda_suzuki(t, eta1, eta2, dx, h, f_band=None, T=None, t_start=None, t_end=None, g=G,
@@ -399,6 +442,22 @@ def mansard_funke(t, eta1, eta2, eta3, x1, x2, x3, h, f_band=None, T=None, t_sta
     x0 = float(x1)
     return _separate(t, [eta1, eta2, eta3], [0.0, x2 - x0, x3 - x0], h, f_band, T, t_start,
                      t_end, g, singular_margin)
+
+
+def separate_waves(t, etas, xs, h, decay=0.0, f_band=None, T=None, t_start=None, t_end=None,
+                      g=G, singular_margin=0.1) -> ReflectionAnalysis:
+    """Incident and reflected waves from P >= 2 gauges at xs [m] by least squares per frequency
+    (Mansard & Funke 1980 for any number of gauges; more gauges average out the noise of a
+    numerical flume: at dp 0.02 two gauges read Kr 0.055 where five read 0.016). decay [1/m]:
+    both waves lose amplitude at that rate along their direction of travel (complex wavenumber
+    k - i decay); 'fit' takes the rate that minimises the residual (P >= 3). Ignoring a decay,
+    a height loss eps between two gauges k dx apart reads as a reflection of about
+    eps / (2 sin k dx), with no reflector at all. Window, band and heights as in goda_suzuki,
+    referred to xs[0]; the rate used is in the result (decay)."""
+    xs = np.asarray(xs, dtype=float)
+    if len(etas) != xs.size:
+        raise ValueError("one gauge record per position")
+    return _separate(t, list(etas), xs - xs[0], h, f_band, T, t_start, t_end, g, singular_margin, decay)
 
 
 # ------------------------------------------------------------------ decay along the flume

@@ -52,10 +52,10 @@ def _reflection(r):
     if len(g) < 2:
         return None
     ts = r.timeseries
-    dx = g[1]["x"] - g[0]["x"]
-    try:
-        return waves.goda_suzuki(ts.t.to_numpy(), ts[g[0]["name"]].to_numpy(), ts[g[1]["name"]].to_numpy(), dx,
-                                 v["depth"], T=v["period"], t_start=_arrival(v, g[1]["x"]) + 2 * v["period"])
+    g = sorted(g, key=lambda p: p["x"])
+    try:   # least squares over every gauge (Goda & Suzuki for two, Mansard & Funke for more)
+        return waves.separate_waves(ts.t.to_numpy(), [ts[p["name"]].to_numpy() for p in g], [p["x"] for p in g],
+                                    v["depth"], T=v["period"], t_start=_arrival(v, g[-1]["x"]) + 2 * v["period"])
     except ValueError:
         return None
 
@@ -68,7 +68,8 @@ def wavemaker(results: Path, report: Path) -> Section | None:
     sec = Section("wavemaker", "Wave flume: piston wave maker, end wall, sponge and damping zone (thesis 4.4)",
                   "Zero up-crossing statistics at the wave gauges (thesis Table 5), elevation series "
                   "(Fig. 39), the piston transfer function H/S against Biesel (thesis eq 61) over kh, the "
-                  "reflection coefficient of each far end (Goda & Suzuki 1976, two gauges), and the CIEMito "
+                  "reflection coefficient of each far end (least squares over the gauges: Goda & Suzuki 1976 "
+                  "for two, Mansard & Funke 1980 for more), and the CIEMito "
                   "flume against its experiment.")
     for r in runs:
         sec.runs.append(run_summary(r))
