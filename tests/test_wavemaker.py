@@ -114,29 +114,29 @@ def test_wave_height_decays_at_most_10pct_over_three_wavelengths(linear_runs, T)
 T_R, H_R = 1.5, 0.03
 GAUGES_R = (1.6, 2.2)       # dx / L = 0.25 (Goda & Suzuki: 0.05 < dx / L < 0.45)
 ARRAY_R = (0.0, 0.1, 0.25, 0.4, 0.5)   # five gauges from x = 1.4 m, in wavelengths
-REFLECT_END = 12.0
+REFLECT_WINDOW = (14.0, 20.0)   # 4 periods, after the reflection from the farthest end wall
+                                 # (x = 7.7 m behind the 2 L damping zone) is back at the gauges
 
 
 def _reflection(tmp_path, end, **kw):
     """Kr by least squares over five gauges (Mansard & Funke 1980, 1.4 m + (0 .. 0.5) L). Two
     gauges (Goda & Suzuki, GAUGES_R) are printed beside it: in this coarse flume they are noisy
     (measured at dp 0.02 with no reflector within the window, a 12 m flume: two gauges Kr 0.017,
-    five 0.018 over t <= 12 s; 0.035 and 0.027 over t <= 15 s)."""
+    five 0.018 over t in [9.4, 12] s; 0.035 and 0.027 over [9.4, 15] s)."""
     L = waves.wavelength(T_R, DEPTH)
     xs = 1.4 + np.array(ARRAY_R) * L
     probes = f"G1:{GAUGES_R[0]},{DEPTH}@eta;G2:{GAUGES_R[1]},{DEPTH}@eta;" + \
         ";".join(f"M{i}:{x:.4f},{DEPTH}@eta" for i, x in enumerate(xs))
     r = _run(tmp_path, end, period=T_R, wave_height=H_R, end=end, flume_length=3.0, probes=probes,
-             t_end=REFLECT_END, **kw)
-    cg = waves.group_velocity(T_R, DEPTH)
-    t_start = (2.0 + 2.0) * T_R + (2 * 3.0 - GAUGES_R[0]) / cg    # reflected train established
+             t_end=REFLECT_WINDOW[1], **kw)
+    t_start, t_end = REFLECT_WINDOW
     ts = r.timeseries
     two = waves.goda_suzuki(ts["t"], ts["G1"], ts["G2"], GAUGES_R[1] - GAUGES_R[0], DEPTH, T=T_R,
-                            t_start=t_start, t_end=REFLECT_END)
+                            t_start=t_start, t_end=t_end)
     res = waves.separate_waves(ts["t"], [ts[f"M{i}"] for i in range(xs.size)], xs, DEPTH, T=T_R,
-                               t_start=t_start, t_end=REFLECT_END)
+                               t_start=t_start, t_end=t_end)
     print(f"end = {end}: Kr = {res.Kr:.3f} (five gauges; two gauges {two.Kr:.3f}), H_incident = "
-          f"{res.H_incident:.4f} m, H_reflected = {res.H_reflected:.4f} m over t = [{t_start:.2f}, {REFLECT_END}] s")
+          f"{res.H_incident:.4f} m, H_reflected = {res.H_reflected:.4f} m over t = [{t_start:g}, {t_end:g}] s")
     return res
 
 
@@ -152,10 +152,9 @@ def test_damping_zone_reflects_at_most_5pct(tmp_path):
 
 
 @pytest.mark.acceptance
-@pytest.mark.xfail(strict=True, reason="measured at dp 0.02, sponge 3 m, spacing 2 dp (porosity 0.75): "
-                   "Kr = 0.933, the block reflects like a wall; a graded, sparser block is untried")
 def test_sponge_layer_reflects_at_most_10pct(tmp_path):
-    assert _reflection(tmp_path, "sponge", sponge_length=3.0).Kr <= KR_SPONGE
+    # the case's block: 3 m, every 6th lattice site (porosity 0.97)
+    assert _reflection(tmp_path, "sponge").Kr <= KR_SPONGE
 
 
 # ------------------------------------------------------------------ CIEMito experiment

@@ -12,8 +12,12 @@ sponge or a numerical damping zone; elevation gauges along the flume.
 - The sponge (end=sponge): the thesis' figure of its sponge is lost. Ours is a porous block of
   fixed particles (own wall group "sponge", kind WALL: SPH DBC integrates their density like any
   wall particle, the Adami wall extrapolates their pressure, MPS puts them in the PPE) on the fluid
-  lattice taking every `sponge_spacing`-th site in x and y (porosity 1 - 1/spacing^2: 0.75 at the
-  default 2), from the bed to `sponge_height` above it, `sponge_length` long; fluid fills its pores.
+  lattice taking every `sponge_spacing`-th site in x and y (porosity 1 - 1/spacing^2: 0.97 at the
+  default 6), from the bed to `sponge_height` above it, `sponge_length` long; fluid fills its pores.
+  The spacing was chosen by measurement (depth 0.3 m, dp 0.02, T 1.5 s, H 0.03 m, a 3 m block,
+  five gauges over t in [14, 20] s): Kr 0.54 at spacing 2 (a dense block reflects like a wall),
+  0.10 at 4, 0.11 at 5, 0.065 at 6, 0.029 at 7, 0.18 at 8 (too sparse: the wave crosses it,
+  meets the end wall and crosses back).
   The thesis' sponge flume holds 29,275 fluid particles; ours holds what `pcbench run` reports.
 - The damping zone (end=damping): fluid velocities relax as dv/dt = -sigma v with sigma ramped
   quadratically from 0 to `damping_sigma` over `damping_length` (cpp/zones/step_modifier.hpp;
@@ -64,8 +68,8 @@ class Wavemaker(Case):
               "particles) or numerical damping zone, each before a solid wall", kind=str, choices=ENDS),
         Param("sponge_length", 3.0, "m", "end=sponge: length of the porous block", low=0.0,
               low_open=True),
-        Param("sponge_spacing", 2, "dp", "end=sponge: lattice spacing of the block's particles "
-              "(porosity 1 - 1/spacing^2)", kind=int, low=2, high=6),
+        Param("sponge_spacing", 6, "dp", "end=sponge: lattice spacing of the block's particles "
+              "(porosity 1 - 1/spacing^2)", kind=int, low=2, high=10),
         Param("sponge_height", 0.0, "m", "end=sponge: block height above the bed; 0 = 1.5 depth",
               low=0.0),
         Param("damping_length", 0.0, "m", "end=damping: zone length; 0 = two linear wavelengths "
