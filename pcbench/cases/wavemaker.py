@@ -15,7 +15,7 @@ sponge or a numerical damping zone; elevation gauges along the flume.
   lattice taking every `sponge_spacing`-th site in x and y (porosity 1 - 1/spacing^2: 0.97 at the
   default 6), from the bed to `sponge_height` above it, `sponge_length` long; fluid fills its pores.
   The spacing was chosen by measurement (depth 0.3 m, dp 0.02, T 1.5 s, H 0.03 m, a 3 m block,
-  five gauges over t in [14, 20] s): Kr 0.54 at spacing 2 (a dense block reflects like a wall),
+  five gauges over t in [13.5, 21] s): Kr 0.54 at spacing 2 (a dense block reflects like a wall),
   0.10 at 4, 0.11 at 5, 0.065 at 6, 0.029 at 7, 0.18 at 8 (too sparse: the wave crosses it,
   meets the end wall and crosses back).
   The thesis' sponge flume holds 29,275 fluid particles; ours holds what `pcbench run` reports.
