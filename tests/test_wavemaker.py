@@ -77,8 +77,10 @@ def _gauge_stats(r, xs, T, t_end):
 
 @pytest.mark.acceptance
 @pytest.mark.parametrize("T", [pytest.param(1.5, marks=pytest.mark.xfail(
-    strict=True, reason="measured at dp 0.02, T 1.5 s: H -7.3% (passes), T +0.27% (passes), L 2.421 vs "
-    "2.342 m (+3.4%, over 3%)"))])
+    strict=True, reason="measured at dp 0.02, T 1.5 s: H -6.8% (passes), T -0.21% (passes), L 2.473 vs "
+    "2.342 m (+5.6%, over 3%; +5.0 to +5.6% from every gauge pair over a 9 s longer record: numerical "
+    "dispersion of a wave 1.5 dp high in water 15 dp deep, not the still level, which the gauges read "
+    "within 0.1 mm)"))])
 def test_piston_wave_height_period_and_wavelength_match_biesel_and_linear_dispersion(linear_runs, T):
     r, xs, H, t_end = linear_runs[T]
     stats = _gauge_stats(r, xs, T, t_end)
@@ -98,8 +100,11 @@ def test_piston_wave_height_period_and_wavelength_match_biesel_and_linear_disper
 
 @pytest.mark.acceptance
 @pytest.mark.parametrize("T", [pytest.param(1.5, marks=pytest.mark.xfail(
-    strict=True, reason="measured at dp 0.02, T 1.5 s: 39.2% lost over three wavelengths (0.0278 -> "
-    "0.0170 m); artificial viscosity alpha 0.01 at c0 17 m/s damps the coarse wave"))])
+    strict=True, reason="measured at dp 0.02, T 1.5 s: 23.5% lost over three wavelengths (0.0280 -> "
+    "0.0211 m over 13 gauges); the same 24-25% when the first 2 or 4 waves after the front are skipped "
+    "in a 9 s longer record, so it is damping, not the front of the train; artificial viscosity "
+    "(alpha 0.01, c0 17 m/s: nu_art = alpha h c0 / 8 = 6e-4 m^2/s, decay 2 nu k^2 / c_g) accounts for "
+    "about 5% of it"))])
 def test_wave_height_decays_at_most_10pct_over_three_wavelengths(linear_runs, T):
     r, xs, H, t_end = linear_runs[T]
     stats = _gauge_stats(r, xs, T, t_end)
