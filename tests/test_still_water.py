@@ -14,8 +14,8 @@ Measured (dp 0.025, 20 s, this commit):
   their own continuity density).
 - SPH-Adami: KE 3e-25 M g h, no crossing; F +0.05 %, P +1.38 % of rho g h (+1.34 % at dp 0.0125):
   the deeper wall layers carry part of the load, so the first layer's pressure overstates it.
-- MPS: stopped as unstable at t = 7.44 s (a particle left the domain), its kinetic energy growing
-  from 0.04 J (t < 2 s) to 0.09 J (4-6 s) to 31 J before; at dp 0.0125 (55 s a run) it completes but
+- MPS: stopped as unstable at t = 9.68 s (a particle left the domain), its kinetic energy at
+  0.047 M g h by 5-10 s; at dp 0.0125 (55 s a run) it completes but
   KE reaches 1.7e-3 M g h, one particle crosses a wall and P reads -1.8 % of rho g h (+0.7 % of
   rho g (h - dp/2): its surface particles carry P = 0 dp/2 below the surface).
 """
@@ -34,9 +34,12 @@ KE_GROWTH = 2.0
 KE_BOUND = 1e-5     # x M g h
 P_TOL = 0.01
 
-MPS_UNSTABLE = ("measured at dp 0.025: MPS stops as unstable at t = 7.44 s (a particle left the domain), "
-                "KE growing 0.04 -> 0.09 -> 31 J; at dp 0.0125 it completes but KE reaches 1.7e-3 M g h "
-                "and one particle crosses a wall")
+MPS_UNSTABLE = ("measured at dp 0.025: MPS stops as unstable at t = 9.68 s (a particle left the domain), "
+                "KE 0.047 M g h by 5-10 s; at dp 0.0125 it completes but KE reaches 1.7e-3 M g h and one "
+                "particle crosses a wall. Variants at dp 0.025 that complete keep KE at 4e-4 to 1e-2 M g h "
+                "(the bound is 1e-5): beta1 0.95 4.3e-4 (P -3.1 %), beta1 0.9 1.7e-3, relaxation 0.05 "
+                "2.3e-3 (P -7.6 %), relaxation 0.1 6.6e-3 (P -17 %), dt_max 5e-4 8.5e-3; relaxation 0.2, "
+                "collision b 0, the Koshizuka weight and the CMPS gradient go unstable")
 XFAIL_LOAD = {"mps": MPS_UNSTABLE}
 
 
