@@ -1,5 +1,5 @@
-"""Wall sensors. Pressure sensors (probe kind `wall`): the mean pressure of the first-layer wall particles (kind WALL) whose
-position lies within a footprint of length `sensor_size` along the wall, centred on the probe
+"""Wall sensors. Pressure sensors (probe kind `wall`): the mean pressure of the first-layer wall
+particles (kind WALL) whose position lies within a footprint of length `sensor_size` along the wall, centred on the probe
 point (on the wall face), carried from the particle centres (dp/2 behind the face) to the face
 by the force balance of thesis eq 58: P_face = P_w + rho_w (g - a_w) . (r_face - r_w), with the
 lever turned with the wall's rotation and a_w the wall's prescribed acceleration. Without it a
