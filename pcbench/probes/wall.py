@@ -1,12 +1,13 @@
 """Wall sensors. Pressure sensors (probe kind `wall`): the mean pressure of the first-layer wall
-particles (kind WALL) whose position lies within a footprint of length `sensor_size` along the wall, centred on the probe
-point (on the wall face), carried from the particle centres (dp/2 behind the face) to the face
-by the force balance of thesis eq 58: P_face = P_w + rho_w (g - a_w) . (r_face - r_w), with the
-lever turned with the wall's rotation and a_w the wall's prescribed acceleration. Without it a
-bottom sensor reads rho g dp/2 high (2 % at dp = 0.02 m, depth 0.5 m). Members are chosen once
-from the initial geometry by particle id, so a sensor on a moving wall group moves with it. The wall direction at the point is the principal
-axis of the first-layer wall particles within 3 dp (robust on straight walls; at a corner pick a
-point at least sensor_size/2 + dp away from it).
+particles (kind WALL) whose position lies within a footprint of length `sensor_size` along the
+wall, centred on the probe point (on the wall face), carried from the particle centres (dp/2
+behind the face) to the face by the force balance of thesis eq 58: P_face = P_w + rho_w (g - a_w)
+. (r_face - r_w), with the lever turned with the wall's rotation and a_w the wall's prescribed
+acceleration. Without it a bottom sensor reads rho g dp/2 high (2 % at dp = 0.02 m, depth 0.5 m).
+Members are chosen once from the initial geometry by particle id, so a sensor on a moving wall
+group moves with it. The wall direction at the point is the principal axis of the first-layer wall
+particles within 3 dp (robust on straight walls; at a corner pick a point at least sensor_size/2 +
+dp away from it).
 
 Force sensors (probe kind `force`): the force the fluid exerts through the method's pair terms
 (Solver.wall_pair_forces) on every wall particle, all layers, behind the same stretch of face,
