@@ -80,7 +80,8 @@ def _gauge_stats(r, xs, T, t_end):
     strict=True, reason="measured at dp 0.02, T 1.5 s: H -6.8% (passes), T -0.21% (passes), L 2.473 vs "
     "2.342 m (+5.6%, over 3%; +5.0 to +5.6% from every gauge pair over a 9 s longer record: numerical "
     "dispersion of a wave 1.5 dp high in water 15 dp deep, not the still level, which the gauges read "
-    "within 0.1 mm)"))])
+    "within 0.1 mm; +3.4% at dp 0.01; it grows with the artificial viscosity: alpha 0.02 +6.5%, c0 34 "
+    "+8.4%)"))])
 def test_piston_wave_height_period_and_wavelength_match_biesel_and_linear_dispersion(linear_runs, T):
     r, xs, H, t_end = linear_runs[T]
     stats = _gauge_stats(r, xs, T, t_end)
@@ -102,9 +103,10 @@ def test_piston_wave_height_period_and_wavelength_match_biesel_and_linear_disper
 @pytest.mark.parametrize("T", [pytest.param(1.5, marks=pytest.mark.xfail(
     strict=True, reason="measured at dp 0.02, T 1.5 s: 23.5% lost over three wavelengths (0.0280 -> "
     "0.0211 m over 13 gauges); the same 24-25% when the first 2 or 4 waves after the front are skipped "
-    "in a 9 s longer record, so it is damping, not the front of the train; artificial viscosity "
-    "(alpha 0.01, c0 17 m/s: nu_art = alpha h c0 / 8 = 6e-4 m^2/s, decay 2 nu k^2 / c_g) accounts for "
-    "about 5% of it"))])
+    "in a 9 s longer record, so it is damping, not the front of the train. Nor is it the artificial "
+    "viscosity (nu_art = alpha h c0 / 8 = 6e-4 m^2/s explains about 5%; alpha 0.005 / 0.02 lose 19.7% / "
+    "23.0%), the speed of sound (c0 34: 24.6%), the collision model (off: 23.5%) or the integrator "
+    "(predictor-corrector: 23.5%); DBC walls lose 39.4% and dp 0.01 loses 32.5%"))])
 def test_wave_height_decays_at_most_10pct_over_three_wavelengths(linear_runs, T):
     r, xs, H, t_end = linear_runs[T]
     stats = _gauge_stats(r, xs, T, t_end)
