@@ -38,7 +38,9 @@ set-resources:
   viscosity_sweep_run: {runtime: 30, mem_mb: 1000, cpus_per_task: threads}
   hydrostatic_run: {runtime: 30, mem_mb: 1000, cpus_per_task: threads}
   collision_sensitivity_run: {runtime: 30, mem_mb: 1000, cpus_per_task: threads}
-  buchner_pressure_run: {runtime: 30, mem_mb: 1000, cpus_per_task: threads}
+  # Buchner's dp 0.005 runs (33,150 particles): to t = 1.3 s SPH-Adami took 7 min and MPS 28 min
+  # on this machine; the workflow runs to 1.85 s, so MPS about 40 min
+  buchner_pressure_run: {runtime: 120, mem_mb: 1000, cpus_per_task: threads}
   efficiency_accuracy_run: {runtime: 30, mem_mb: 1000, cpus_per_task: threads}
   # 1 and 2 threads, 4k to 56k particles, 3 repeats: about 8 minutes on 2 idle cores (estimated
   # from one repeat's 1-thread times)
