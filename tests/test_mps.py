@@ -66,7 +66,9 @@ def test_mps_run_writes_the_same_outputs_as_sph(tmp_path):
     sph = pcbench.run("dambreak", method="sph", out=tmp_path / "sph", **common)
     mps = pcbench.run("dambreak", method="mps", out=tmp_path / "mps", **common)
     assert sph.ok and mps.ok, mps.manifest["message"]
-    assert set(sph.timeseries.columns) <= set(mps.timeseries.columns)
+    # every SPH column but the force sensor's group totals, which MPS has no pairwise force for
+    sph_only = set(sph.timeseries.columns) - set(mps.timeseries.columns)
+    assert sph_only == {"wall_pair_force_x_tank", "wall_pair_force_y_tank"}, sph_only
     for col in ("ppe_iterations", "ppe_residual", "ppe_iterations_max", "ppe_residual_max"):
         assert col in mps.timeseries.columns and col not in sph.timeseries.columns
     assert set(sph.manifest) == set(mps.manifest)

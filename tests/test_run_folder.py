@@ -43,9 +43,16 @@ def _wait_until(condition, proc, timeout=60.0):
         time.sleep(0.01)
 
 
+def _default_sigint() -> None:
+    # a test suite started as a background job inherits SIGINT ignored, and Python then installs
+    # no KeyboardInterrupt handler: give the run the default disposition, as a terminal would
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _start_run(out: Path, method: str, params: dict) -> subprocess.Popen:
     return subprocess.Popen([PCBENCH, "run", "dambreak", "--method", method, "--quiet", "--out", str(out),
-                             *_sets(params)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, cwd=out.parent)
+                             *_sets(params)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, cwd=out.parent,
+                            preexec_fn=_default_sigint)
 
 
 def test_killed_run_leaves_every_row_up_to_its_last_output_time(tmp_path):
