@@ -87,49 +87,42 @@ def _footprint(gx: np.ndarray, gy: np.ndarray, px: float, py: float, size: float
     return sel, lever, t, n
 
 
-def wall_sensors(probes: list[dict], geom, dp: float, sensor_size: float, g: float = 9.81) -> list[WallSensor]:
-    """Build the wall sensors of the probes with on == 'wall'; a probe with no wall particle
-    near it is a ParameterError."""
+def _first_layer_footprints(probes: list[dict], on: str, geom, dp: float, sensor_size: float):
+    """For each probe with this `on`: the probe, the first-layer wall particles of its footprint
+    (ids), their levers, the wall tangent and normal at the point, the footprint's wall group and
+    the footprint length used. A probe with no wall particle near it is a ParameterError."""
     size = sensor_size if sensor_size > 0 else 2.0 * dp
     first = np.flatnonzero(geom.kind == WALL)
     gx, gy = geom.x[first], geom.y[first]
-    out = []
     for p in probes:
-        if p.get("on", "fluid") != "wall":
+        if p.get("on", "fluid") != on:
             continue
-        sel, lever, _, _ = _footprint(gx, gy, p["x"], p["y"], size, dp)
+        sel, lever, t, n = _footprint(gx, gy, p["x"], p["y"], size, dp)
         if sel.size == 0:
-            raise ParameterError("probes", f"wall probe {p['name']} at ({p['x']}, {p['y']}): no "
+            raise ParameterError("probes", f"{on} probe {p['name']} at ({p['x']}, {p['y']}): no "
                                            f"first-layer wall particle within a footprint of {size:g} m")
-        groups = np.unique(geom.group[first[sel]])
-        out.append(WallSensor(p["name"], p["x"], p["y"], first[sel], lever, g, int(groups[0])))
-    return out
+        yield p, first[sel], lever, t, n, int(np.unique(geom.group[first[sel]])[0]), size
+
+
+def wall_sensors(probes: list[dict], geom, dp: float, sensor_size: float, g: float = 9.81) -> list[WallSensor]:
+    """Build the wall sensors of the probes with on == 'wall'."""
+    return [WallSensor(p["name"], p["x"], p["y"], ids, lever, g, group)
+            for p, ids, lever, _, _, group, _ in _first_layer_footprints(probes, "wall", geom, dp, sensor_size)]
 
 
 def force_sensors(probes: list[dict], geom, dp: float, sensor_size: float) -> list[ForceSensor]:
     """Build the force sensors of the probes with on == 'force': the first-layer footprint as for a
     pressure sensor, then every wall particle of the same group within the footprint's stretch
     along the wall and up to 6 dp behind the face (beyond the reach of any fluid kernel)."""
-    size = sensor_size if sensor_size > 0 else 2.0 * dp
-    first = np.flatnonzero(geom.kind == WALL)
     walls = np.flatnonzero(geom.kind != 0)
-    gx, gy = geom.x[first], geom.y[first]
+    tol = 1e-9 * dp
     out = []
-    for p in probes:
-        if p.get("on", "fluid") != "force":
-            continue
-        sel, _, t, n = _footprint(gx, gy, p["x"], p["y"], size, dp)
-        if sel.size == 0:
-            raise ParameterError("probes", f"force probe {p['name']} at ({p['x']}, {p['y']}): no "
-                                           f"first-layer wall particle within a footprint of {size:g} m")
-        rel = np.column_stack([gx[sel] - p["x"], gy[sel] - p["y"]])
-        if np.median(rel @ n) < 0:
+    for p, ids, _, t, n, group, size in _first_layer_footprints(probes, "force", geom, dp, sensor_size):
+        if np.median((geom.x[ids] - p["x"]) * n[0] + (geom.y[ids] - p["y"]) * n[1]) < 0:
             n = -n                                   # n points from the face into the wall
-        group = int(np.unique(geom.group[first[sel]])[0])
-        rel = np.column_stack([geom.x[walls] - p["x"], geom.y[walls] - p["y"]])
-        along, depth = rel @ t, rel @ n
-        tol = 1e-9 * dp
+        rx, ry = geom.x[walls] - p["x"], geom.y[walls] - p["y"]
+        along, depth = rx * t[0] + ry * t[1], rx * n[0] + ry * n[1]
         members = walls[(np.abs(along) <= 0.5 * size + tol) & (depth >= -tol) & (depth <= 6.0 * dp)
                         & (geom.group[walls] == group)]
-        out.append(ForceSensor(p["name"], p["x"], p["y"], members, n, sel.size * dp, group))
+        out.append(ForceSensor(p["name"], p["x"], p["y"], members, n, ids.size * dp, group))
     return out
