@@ -229,7 +229,7 @@ def buchner_mps(tmp_path_factory):
 
 def _print_runup(name, m):
     print(f"\n{name}: wall load {m['wall_load']:.0f} N/m (first-layer pressure {m['wall_force_pressure']:.0f}, "
-          f"force sensor {m['wall_load_pair'] - m['wall_force_collision']:.0f}, collision "
+          f"force sensor {m['wall_force_sensor']:.0f}, collision "
           f"{m['wall_force_collision']:.0f}) vs balance {m['balance']:.0f} (ratio {m['ratio_load']:.3f}); inflow "
           f"u {m['velocity']:.2f} vs Ritter {m['velocity_ritter']:.2f} m/s, depth {m['depth']:.3f} vs "
           f"{m['depth_ritter']:.3f} m; run-up {m['runup']:.2f} m; energy lost before impact "

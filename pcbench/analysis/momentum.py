@@ -114,11 +114,11 @@ def runup_summary(ts, v: dict, t1: float, t2: float) -> dict:
     impulse into the downstream wall) and their sum wall_force; flux, dMdt and balance of the
     control volume; ratio = wall_force / balance; inflow depth and velocity against Ritter's at
     the control section; mean run-up height; energy_loss before the front meets the wall; and
-    the wall pressure profile (heights, time-mean pressures). With the SPH force sensor's column
-    wall_pair_force_x_downstream (the fluid's pair forces on every layer of that wall) also
-    wall_load_pair (its window mean plus the collision share) and ratio_pair = wall_load_pair /
-    balance; NaN without it (MPS). wall_load and ratio_load: the method's load, the force sensor's
-    where there is one (SPH), the pressure integral's otherwise (MPS), each plus the collision share."""
+    the wall pressure profile (heights, time-mean pressures). wall_force_sensor: the window mean of
+    the SPH force sensor's column wall_pair_force_x_downstream (the fluid's pair forces on every
+    layer of that wall), NaN without it (MPS). wall_load and ratio_load = wall_load / balance: the
+    method's load, the force sensor's where there is one (SPH), the pressure integral's otherwise
+    (MPS), plus the collision share."""
     t = ts["t"].to_numpy()
     b = window_balance(t, ts["wall_force"].to_numpy(), ts["cv_flux"].to_numpy(), ts["cv_momentum"].to_numpy(), t1, t2)
     w = (t >= t1) & (t <= t2)
@@ -133,13 +133,12 @@ def runup_summary(ts, v: dict, t1: float, t2: float) -> dict:
     t_arrive = float(t[int(np.argmax(arrive))]) if arrive.any() else float("nan")
     bands = sorted((float(c[len("p_wall_y"):]), c) for c in ts.columns if c.startswith("p_wall_y"))
     total = b["wall_force"] + f_coll
-    pair = (float(ts["wall_pair_force_x_downstream"].to_numpy()[w].mean()) + f_coll
-            if "wall_pair_force_x_downstream" in ts else float("nan"))
+    sensor = (float(ts["wall_pair_force_x_downstream"].to_numpy()[w].mean())
+              if "wall_pair_force_x_downstream" in ts else float("nan"))
+    load = sensor + f_coll if np.isfinite(sensor) else total
     return {"wall_force_pressure": b["wall_force"], "wall_force_collision": f_coll, "wall_force": total,
             "flux": b["flux"], "dMdt": b["dMdt"], "balance": b["balance"], "ratio": total / b["balance"],
-            "wall_load_pair": pair, "ratio_pair": pair / b["balance"],
-            "wall_load": pair if np.isfinite(pair) else total,
-            "ratio_load": (pair if np.isfinite(pair) else total) / b["balance"],
+            "wall_force_sensor": sensor, "wall_load": load, "ratio_load": load / b["balance"],
             "depth": float(ts["inflow_depth"][w].mean()), "depth_ritter": float(h_r.mean()),
             "velocity": float(ts["inflow_velocity"][w].mean()), "velocity_ritter": float(u_r.mean()),
             "runup": float(ts["runup"][w].mean()), "t_arrival": t_arrive,

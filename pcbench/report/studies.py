@@ -467,7 +467,7 @@ def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> Non
             continue
         m = runup_summary(r.timeseries, v, 3.0 * T, 5.0 * T)
         by_dp.setdefault(v["dp"], {})[_label(r)] = m["wall_load"]
-        pair = f"{m['wall_load_pair'] - m['wall_force_collision']:.0f}" if np.isfinite(m["wall_load_pair"]) else "-"
+        pair = f"{m['wall_force_sensor']:.0f}" if np.isfinite(m["wall_force_sensor"]) else "-"
         rows.append([_label(r), f"{v['dp']:g}", f"{m['wall_force_pressure']:.0f}", pair, f"{m['wall_force_collision']:.0f}",
                      f"{m['wall_load']:.0f}", f"{m['balance']:.0f}", f"{m['ratio_load']:.3f}",
                      f"{m['depth']:.3f} / {m['depth_ritter']:.3f}", f"{m['velocity']:.2f} / {m['velocity_ritter']:.2f}",
