@@ -22,6 +22,7 @@ import pandas as pd
 from . import __version__, _core
 from .analysis.walls import WallDiagnostics
 from .cases import get_case
+from .cases.geometry import DUMMY, WALL
 from .io.output import (SnapshotWriter, TimeseriesWriter, checkpoint_files, iter_snapshots,
                         read_checkpoint, read_timeseries, truncate_timeseries, write_checkpoint,
                         write_json_atomic)
@@ -237,7 +238,7 @@ class _Session:
         forces = None
         if solver.has_wall_pair_forces:  # the load of each wall group through the pair terms (SPH)
             forces = tuple(np.asarray(a) for a in solver.wall_pair_forces())
-            wall = (state["kind"] == 1) | (state["kind"] == 2)
+            wall = np.isin(state["kind"], (WALL, DUMMY))  # removed particles (KIND_OUT) have no group
             ng = len(self.geom.wall_groups)
             for a, axis in zip(forces, "xy"):
                 tot = np.bincount(state["group"][wall], weights=a[wall], minlength=ng)
