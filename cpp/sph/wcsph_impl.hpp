@@ -57,9 +57,9 @@ class WCSPH final : public Solver {
         if (r2 >= r2max || r2 <= r2min) return;
         const double rj = s_.rho[j], F = k_.F_any(std::sqrt(r2));
         const double vdotr = (s_.vx[i] - s_.vx[j]) * dx + (s_.vy[i] - s_.vy[j]) * dy;
-        const double visc = wall_visc ? alpha_h * std::min(vdotr, 0.0) * (s_.cs[i] + s_.cs[j]) /
-                                            ((r2 + eta2) * (ri + rj)) : 0.0;
-        const double pf = (pri + s_.p[j] / (rj * rj) - visc) * F * s_.mass[j];
+        const double qd = 1.0 / ((r2 + eta2) * (ri + rj));
+        const double pf = momentum_pair_factor(pri + s_.p[j] / (rj * rj), vdotr, s_.cs[i] + s_.cs[j], qd,
+                                               wall_visc ? alpha_h : 0.0) * F * s_.mass[j];
         sx -= pf * dx; sy -= pf * dy;
       });
       fx[i] = s_.mass[i] * sx; fy[i] = s_.mass[i] * sy;
@@ -99,6 +99,14 @@ class WCSPH final : public Solver {
   }
 
  private:
+  // The momentum equation's pair factor, eq 23 + eq 24: P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij (given
+  // as pr_sum = the first two), with Monaghan's Pi_ij = -alpha c_ij mu_ij / rho_ij for v.r < 0
+  // written as -alpha h min(v.r, 0) (c_i + c_j) qd, qd = 1 / ((r^2 + eta^2)(rho_i + rho_j));
+  // visc_alpha_h = alpha h, or 0 where the pair has no viscosity. Symmetric in i, j.
+  static double momentum_pair_factor(double pr_sum, double vdotr, double c_sum, double qd, double visc_alpha_h) {
+    return pr_sum - visc_alpha_h * std::min(vdotr, 0.0) * c_sum * qd;
+  }
+
   // Tait equation of state (eq 29) and sound speed (eq 30: c = c0 (rho/rho0)^((gamma-1)/2)).
   void equation_of_state() {
     const std::size_t n = s_.size();
@@ -259,9 +267,7 @@ class WCSPH final : public Solver {
         const double qd = 1.0 / ((r2 + eta2) * (pi.rho + pj.rho));
         const double inv_d = qd * (pi.rho + pj.rho);
         const double visc_on = wall_visc ? 1.0 : both_fluid;
-        // Monaghan artificial viscosity, eq 24: Pi_ij = -alpha c_ij mu_ij / rho_ij for v.r < 0
-        const double visc = visc_on * alpha_h * std::min(vdotr, 0.0) * (pi.c + pj.c) * qd;
-        const double pf = (pi.pr + pj.pr - visc) * F;  // eq 23 + eq 24, symmetric in i, j
+        const double pf = momentum_pair_factor(pi.pr + pj.pr, vdotr, pi.c + pj.c, qd, visc_on * alpha_h) * F;
         axi -= pj.m * pf * dx; ayi -= pj.m * pf * dy;
         OX[q] = pi.m * pf * dx; OY[q] = pi.m * pf * dy;  // grad_j W_ji = -grad_i W_ij
         const double mu = std::fabs(h * vdotr) * inv_d;  // eq 39 (regularised like eq 24)
