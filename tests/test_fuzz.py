@@ -81,7 +81,7 @@ def params_strategy(draw, case: str, method: str):
             out[p.name] = draw(param_strategy(p))
     out["output_dt"] = draw(param_strategy(pset["output_dt"]))
     out["snapshot_dt"] = out["output_dt"] * draw(st.floats(0.95, 5.0))
-    out["wall_layers"] = draw(st.integers(3, 5) if method == "mps" else st.integers(1, 4))
+    out["wall_layers"] = draw(st.integers(3, 5) if method == "mps" else st.integers(2, 6))
     if draw(st.booleans()):
         frac = st.floats(0.1, 1.05)
         L, H = draw(param_strategy(pset["tank_length"])), draw(param_strategy(pset["tank_height"]))

@@ -6,7 +6,7 @@ import math
 import numpy as np
 
 from .. import _core
-from ..params import Param, ParamSet, fill_core_params
+from ..params import Param, ParameterError, ParamSet, fill_core_params
 from .walls import attach_case
 
 PARAMS = ParamSet([
@@ -41,7 +41,16 @@ PARAMS = ParamSet([
 
 
 def validate_parameters(values: dict) -> None:
-    """Cross-field checks of resolved parameters (run by `resolve`): WCSPH has none beyond the ranges."""
+    """Cross-field checks of resolved parameters (run by `resolve`, so before anything runs): the
+    kernel support 2h of a fluid particle dp/2 from a wall face must lie inside the wall layers
+    (centres at dp/2, 3dp/2, ... behind the face), i.e. wall_layers >= 2 h / dp; fewer truncate
+    the kernel at the wall, so the wall under-supports the fluid next to it."""
+    layers = values.get("wall_layers")
+    need = int(np.ceil(2.0 * values["h_factor"] - 1e-9))
+    if layers is not None and layers < need:
+        raise ParameterError("wall_layers", f"{layers} layer(s) do not cover the kernel support 2h = "
+                             f"{2 * values['h_factor']:.3g} dp of the fluid next to a wall; allowed: "
+                             f"wall_layers >= {need} for SPH with h_factor {values['h_factor']:g}")
 
 
 def build_solver(values: dict, geom) -> "_core.Solver":
