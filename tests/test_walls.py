@@ -333,3 +333,29 @@ def test_hydrostatic_mps_bottom_wall_pressure_within_2pct(tmp_path):
     print(f"hydrostatic MPS dp=0.01: wall probe error {err:+.4f}")
     assert abs(err) < 0.02
     assert int(ts["crossed_walls"].max()) == 0
+
+
+def test_sponge_rods_never_pull_while_the_end_wall_keeps_its_tension(tmp_path):
+    """A tensionless wall group (the sponge's rods) clips the Adami pressure (eq 59) at 0; the other
+    groups keep it as written. A flume at rest (a 1 mm stroke ramped over 2 s), the rods and the end wall reaching 1.5 depth: the dry
+    wall particles just above the water line extrapolate -rho g times their height above it."""
+    from pcbench.runner import resolve
+
+    flume = dict(depth=0.3, dp=0.03, flume_length=1.2, end="sponge", sponge_length=0.9, stroke=0.001,
+                 probes="G:0.6,0.3@eta")
+    case, _, v = resolve("wavemaker", "sph", **flume)
+    extra = case.build(v).extra
+    x_abs, x_end = extra["x_absorber"], extra["x_end"]
+    r = pcbench.run("wavemaker", out=tmp_path / "sponge", t_end=0.02, output_dt=0.01, snapshot_dt=0.02,
+                    vtk=False, threads=1, **flume)
+    assert r.ok, r.manifest["message"]
+    s = np.load(sorted((r.out / "snapshots").glob("*.npz"))[-1])
+    wall = s["kind"] == 1
+    dry = wall & (s["y"] > 0.3) & (s["y"] < 0.3 + 4 * 0.03)      # within the support 2h = 4 dp of the surface
+    rods = dry & (s["x"] > x_abs) & (s["x"] < x_end)
+    end_wall = dry & (s["x"] > x_end)
+    print(f"dry rod tops: min P {s['p'][rods].min():.1f} Pa over {rods.sum()}; end wall above the "
+          f"water: min P {s['p'][end_wall].min():.1f} Pa over {end_wall.sum()}")
+    assert rods.sum() > 0 and end_wall.sum() > 0
+    assert s["p"][rods].min() >= 0.0
+    assert s["p"][end_wall].min() < -0.5 * 1000 * 9.81 * 0.03   # tension kept: below -rho g dp / 2

@@ -114,7 +114,8 @@ void register_core(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("name", &WallGroup::name).def_readwrite("motion", &WallGroup::motion)
       .def_readwrite("collision_a", &WallGroup::collision_a)
-      .def_readwrite("collision_b", &WallGroup::collision_b);
+      .def_readwrite("collision_b", &WallGroup::collision_b)
+      .def_readwrite("tension", &WallGroup::tension);
 
   py::class_<StepStatus>(m, "StepStatus")
       .def_readonly("ok", &StepStatus::ok).def_readonly("reason", &StepStatus::reason)

@@ -157,7 +157,8 @@ class WCSPH final : public Solver {
       });
       double pw = 0.0;
       if (sum_vw > 0.0) pw = (sum_vpw + bx * sum_mrx + by * sum_mry) / sum_vw;
-      if (!tension) pw = std::max(pw, 0.0);  // a wall that pulls on the fluid draws splashes through it
+      // a wall that pulls on the fluid draws splashes through it
+      if (!tension || !groups_[static_cast<std::size_t>(s_.group[i])].tension) pw = std::max(pw, 0.0);
       // eq 60; a tension below -B has no density: keep the base positive
       const double base = std::max(pw * inv_B + 1.0, 1e-6);
       s_.p[i] = pw;

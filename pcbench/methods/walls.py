@@ -8,8 +8,9 @@ from .. import _core
 def wall_groups_with_collision(values: dict, geom) -> list:
     """Copies of the case's wall groups with their collision model (eq 35) set: the case's
     per-group override (geom.extra["collision"][name] = (a, b), e.g. a stronger lid for sloshing)
-    or else the method parameters collision_a / collision_b. The case's geometry is not modified,
-    so one geometry can feed several solvers (benchmark repeats, sweeps)."""
+    or else the method parameters collision_a / collision_b. Groups the case names in
+    geom.extra["tensionless_groups"] never hold a negative Adami wall pressure. The case's
+    geometry is not modified, so one geometry can feed several solvers (benchmark repeats, sweeps)."""
     overrides = geom.extra.get("collision", {})
     groups = []
     for g in geom.wall_groups:
@@ -17,6 +18,7 @@ def wall_groups_with_collision(values: dict, geom) -> list:
         c = _core.WallGroup()
         c.name, c.motion = g.name, g.motion
         c.collision_a, c.collision_b = float(a), float(b)
+        c.tension = g.name not in geom.extra.get("tensionless_groups", ())
         groups.append(c)
     return groups
 
