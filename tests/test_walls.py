@@ -335,10 +335,11 @@ def test_hydrostatic_mps_bottom_wall_pressure_within_2pct(tmp_path):
     assert int(ts["crossed_walls"].max()) == 0
 
 
-def test_sponge_rods_never_pull_while_the_end_wall_keeps_its_tension(tmp_path):
-    """A tensionless wall group (the sponge's rods) clips the Adami pressure (eq 59) at 0; the other
-    groups keep it as written. A flume at rest (a 1 mm stroke ramped over 2 s), the rods and the end wall reaching 1.5 depth: the dry
-    wall particles just above the water line extrapolate -rho g times their height above it."""
+def test_fixed_flume_walls_and_sponge_rods_never_pull_while_the_piston_keeps_its_tension(tmp_path):
+    """A tensionless wall group (the flume's bed and end wall, the sponge's rods) clips the Adami
+    pressure (eq 59) at 0; the piston keeps it as written. A flume at rest (a 1 mm stroke ramped
+    over 2 s), the rods and the walls reaching 1.5 depth: the dry wall particles just above the
+    water line extrapolate -rho g times their height above it."""
     from pcbench.runner import resolve
 
     flume = dict(depth=0.3, dp=0.03, flume_length=1.2, end="sponge", sponge_length=0.9, stroke=0.001,
@@ -352,10 +353,10 @@ def test_sponge_rods_never_pull_while_the_end_wall_keeps_its_tension(tmp_path):
     s = np.load(sorted((r.out / "snapshots").glob("*.npz"))[-1])
     wall = s["kind"] == 1
     dry = wall & (s["y"] > 0.3) & (s["y"] < 0.3 + 4 * 0.03)      # within the support 2h = 4 dp of the surface
-    rods = dry & (s["x"] > x_abs) & (s["x"] < x_end)
-    end_wall = dry & (s["x"] > x_end)
-    print(f"dry rod tops: min P {s['p'][rods].min():.1f} Pa over {rods.sum()}; end wall above the "
-          f"water: min P {s['p'][end_wall].min():.1f} Pa over {end_wall.sum()}")
-    assert rods.sum() > 0 and end_wall.sum() > 0
-    assert s["p"][rods].min() >= 0.0
-    assert s["p"][end_wall].min() < -0.5 * 1000 * 9.81 * 0.03   # tension kept: below -rho g dp / 2
+    parts = {"sponge rods": dry & (s["x"] > x_abs) & (s["x"] < x_end), "end wall": dry & (s["x"] > x_end),
+             "piston": dry & (s["x"] < 0.0)}
+    low = {k: float(s["p"][m].min()) for k, m in parts.items() if m.any()}
+    print("dry wall particles, min P [Pa]:", low)
+    assert set(low) == set(parts)
+    assert low["sponge rods"] >= 0.0 and low["end wall"] >= 0.0
+    assert low["piston"] < -0.5 * 1000 * 9.81 * 0.03   # tension kept: below -rho g dp / 2

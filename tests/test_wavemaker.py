@@ -1,7 +1,13 @@
 """Wave flume (cases wavemaker, wavemaker_ciemito): piston waves against linear theory (Biesel's
 transfer function, thesis eq 61; Airy dispersion), absorption by the far end (Goda & Suzuki 1976),
 and the CIEMito experiment. Coarse, shallow set-ups (h = 0.3 m, dp = 0.02 m, c0 = 17 m/s ~ 10
-sqrt(g h)) on one thread; each test prints its measured numbers and the run's wall time."""
+sqrt(g h), the case's SPH kernel h = 2 dp with 4 wall layers) on one thread; each test prints its
+measured numbers and the run's wall time.
+
+Measured (this commit, SPH-Adami): linear flume T 1.5 s, H 0.03 m: H +3.3 % of Biesel, T -0.04 %,
+L +0.9 % of Airy, 5.9 % of the height lost over three wavelengths. With the thesis' h = sqrt(2) dp
+the same flume lost 23.5 % and read L +5.6 %. Reflection: wall 0.90, damping zone 0.012, sponge
+0.093. CIEMito at dp 0.0155: WG1 RMS 7.3 % of H, crests within 36 ms; WG2 RMS 8.9 %, 46 ms."""
 from __future__ import annotations
 
 import numpy as np
@@ -76,12 +82,7 @@ def _gauge_stats(r, xs, T, t_end):
 
 
 @pytest.mark.acceptance
-@pytest.mark.parametrize("T", [pytest.param(1.5, marks=pytest.mark.xfail(
-    strict=True, reason="measured at dp 0.02, T 1.5 s: H -6.8% (passes), T -0.21% (passes), L 2.473 vs "
-    "2.342 m (+5.6%, over 3%; +5.0 to +5.6% from every gauge pair over a 9 s longer record: numerical "
-    "dispersion of a wave 1.5 dp high in water 15 dp deep, not the still level, which the gauges read "
-    "within 0.1 mm; +3.4% at dp 0.01; it grows with the artificial viscosity: alpha 0.02 +6.5%, c0 34 "
-    "+8.4%)"))])
+@pytest.mark.parametrize("T", sorted(LINEAR))
 def test_piston_wave_height_period_and_wavelength_match_biesel_and_linear_dispersion(linear_runs, T):
     r, xs, H, t_end = linear_runs[T]
     stats = _gauge_stats(r, xs, T, t_end)
@@ -100,13 +101,7 @@ def test_piston_wave_height_period_and_wavelength_match_biesel_and_linear_disper
 
 
 @pytest.mark.acceptance
-@pytest.mark.parametrize("T", [pytest.param(1.5, marks=pytest.mark.xfail(
-    strict=True, reason="measured at dp 0.02, T 1.5 s: 23.5% lost over three wavelengths (0.0280 -> "
-    "0.0211 m over 13 gauges); the same 24-25% when the first 2 or 4 waves after the front are skipped "
-    "in a 9 s longer record, so it is damping, not the front of the train. Nor is it the artificial "
-    "viscosity (nu_art = alpha h c0 / 8 = 6e-4 m^2/s explains about 5%; alpha 0.005 / 0.02 lose 19.7% / "
-    "23.0%), the speed of sound (c0 34: 24.6%), the collision model (off: 23.5%) or the integrator "
-    "(predictor-corrector: 23.5%); DBC walls lose 39.4% and dp 0.01 loses 32.5%"))])
+@pytest.mark.parametrize("T", sorted(LINEAR))
 def test_wave_height_decays_at_most_10pct_over_three_wavelengths(linear_runs, T):
     r, xs, H, t_end = linear_runs[T]
     stats = _gauge_stats(r, xs, T, t_end)
@@ -160,7 +155,7 @@ def test_damping_zone_reflects_at_most_5pct(tmp_path):
 
 @pytest.mark.acceptance
 def test_sponge_layer_reflects_at_most_10pct(tmp_path):
-    # the case's block: 3 m, every 6th lattice site (porosity 0.97)
+    # the case's block: 3 m, every 5th lattice site (porosity 0.96)
     assert _reflection(tmp_path, "sponge").Kr <= KR_SPONGE
 
 
@@ -180,8 +175,6 @@ def _crest_times(t, eta):
 
 
 @pytest.mark.acceptance
-@pytest.mark.xfail(strict=True, reason="measured at dp 0.0155: WG1 RMS 9.1% of H, crest shift 75 ms; "
-                   "WG2 RMS 18.3% of H, crest shift 117 ms")
 def test_ciemito_gauges_match_experiment_rms_within_15pct_and_crests_within_50ms(tmp_path):
     r = _run(tmp_path, "ciemito", case="wavemaker_ciemito", dp=0.0155, c0=20.0, alpha=0.01,
              t_end=6.5, threads=1, vtk=False, snapshot_dt=100.0)

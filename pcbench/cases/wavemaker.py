@@ -12,22 +12,47 @@ sponge or a numerical damping zone; elevation gauges along the flume.
 - The sponge (end=sponge): the thesis' figure of its sponge is lost. Ours is a porous block of
   fixed particles (own wall group "sponge", kind WALL: SPH DBC integrates their density like any
   wall particle, the Adami wall extrapolates their pressure, MPS puts them in the PPE) on the fluid
-  lattice taking every `sponge_spacing`-th site in x and y (porosity 1 - 1/spacing^2: 0.97 at the
-  default 6), from the bed to `sponge_height` above it, `sponge_length` long; fluid fills its pores.
+  lattice taking every `sponge_spacing`-th site in x and y (porosity 1 - 1/spacing^2: 0.96 at the
+  default 5), from the bed to `sponge_height` above it, `sponge_length` long; fluid fills its pores.
+  Its particles never hold a negative Adami pressure (the group is tensionless, as are the bed
+  and end wall; see the smoothing-length note): a rod's dry top extrapolates -rho g times its
+  height above the water, and with the h = 2 dp kernel that pulled the surface into it until the
+  density check stopped the run (t = 1.7 s on the flume below).
   The spacing was chosen by measurement (depth 0.3 m, dp 0.02, T 1.5 s, H 0.03 m, a 3 m block,
-  five gauges over t in [13.5, 21] s): Kr 0.54 at spacing 2 (a dense block reflects like a wall),
-  0.10 at 4, 0.11 at 5, 0.065 at 6, 0.029 at 7, 0.18 at 8 (too sparse: the wave crosses it,
-  meets the end wall and crosses back).
+  h = 2 dp, five gauges over t in [14, 20] s): Kr 0.139 at spacing 4, 0.093 at 5, 0.125 at 6,
+  0.177 at 7; a 4.5 m block at 5 reads 0.115, so differences of 0.03 are within what the
+  separation resolves in this short window. With the thesis kernel (sqrt(2) dp) the same scan read
+  0.54 at 2 (a dense block reflects like a wall), 0.10 at 4, 0.11 at 5, 0.065 at 6, 0.029 at 7 and
+  0.18 at 8 (too sparse: the wave crosses it, meets the end wall and crosses back).
   The thesis' sponge flume holds 29,275 fluid particles; ours holds what `pcbench run` reports.
 - The damping zone (end=damping): fluid velocities relax as dv/dt = -sigma v with sigma ramped
   quadratically from 0 to `damping_sigma` over `damping_length` (cpp/zones/step_modifier.hpp;
   Israeli & Orszag 1981).
+- Smoothing length: SPH flumes default to h = 2 dp (`h_factor` 2, so `wall_layers` 4 to cover the
+  support 2h), not the thesis' sqrt(2) dp (Table 1). Measured on the linear flume (depth 0.3 m,
+  T 1.5 s, H 0.03 m, dp 0.02, c0 17, alpha 0.01, 13 gauges over three wavelengths): h = sqrt(2) dp
+  loses 23.5 % of the height over 3 L and reads L +5.6 % of Airy; 1.7 dp loses 7.2 % (L +1.7 %);
+  2 dp loses 5.4 % (L +1.2 %, H +2.7 % of Biesel), and at dp 0.01 2.4 % (L +0.7 %); with the
+  fixed walls tensionless (below) 5.9 % (L +0.9 %, H +3.3 %). The loss at
+  sqrt(2) dp is neither the artificial viscosity, c0, the time step nor the collision model (each
+  varied alone), and grows at dp 0.01 (32.5 %): too few neighbours (about 25) for the Wendland
+  kernel in a wave only a few dp high. A 2 dp kernel costs 1.3x the step time at dp 0.02.
+- Tension: the flume's fixed walls (group "flume": bed and end wall) and the sponge never hold a
+  negative Adami pressure; the piston does (it draws the water after it as it retracts). A dry
+  wall particle above the water line extrapolates -rho g times its height above it: adhesion no
+  water has. With the end wall's tension the damping-zone flume (3 m, 2 L zone) reflected Kr
+  0.067 (sigma 2.5 / 5 / 20: 0.072 / 0.070 / 0.082; a 3 L zone 0.062), without it 0.012.
 - Gauges: the thesis' figure giving its two gauge positions is lost; ours (parameters, `probes`)
   sit 4.0 m and 4.4 m from the piston (dx = 0.26 L at T = 1 s, inside Goda & Suzuki's
   0.05 < dx / L < 0.45).
 - `wavemaker_ciemito`: the CIEMito flume (reference_data/waves_piston_ciemito.csv): depth 0.31 m,
   piston face at x = 1.0 m driven by the measured `piston_x`, gauges WG1 x = 1.38 m and
   WG2 x = 2.83 m, a damping zone beyond x = 4 m (the flume's structure there is not published).
+  SPH defaults as the thesis flume's (Adami wall, h = 2 dp). Measured at dp 0.0155 (c0 20,
+  alpha 0.01), WG1 / WG2 over the windows before reflections: DBC walls with h = sqrt(2) dp read
+  H -11.9 % / -33.3 % of the experiment (RMS 8.6 % / 18.0 % of H); DBC with 2 dp -7.6 % / -15.6 %;
+  Adami with 2 dp +0.3 % / -8.9 % (RMS 7.2 % / 8.8 %): a DBC bed carries the artificial viscosity
+  (a no-slip bed under a boundary layer about 1 dp thick), the Adami bed does not.
 """
 from __future__ import annotations
 
@@ -68,7 +93,7 @@ class Wavemaker(Case):
               "particles) or numerical damping zone, each before a solid wall", kind=str, choices=ENDS),
         Param("sponge_length", 3.0, "m", "end=sponge: length of the porous block", low=0.0,
               low_open=True),
-        Param("sponge_spacing", 6, "dp", "end=sponge: lattice spacing of the block's particles "
+        Param("sponge_spacing", 5, "dp", "end=sponge: lattice spacing of the block's particles "
               "(porosity 1 - 1/spacing^2)", kind=int, low=2, high=10),
         Param("sponge_height", 0.0, "m", "end=sponge: block height above the bed; 0 = 1.5 depth",
               low=0.0),
@@ -84,7 +109,7 @@ class Wavemaker(Case):
     ]
     defaults = {"output_dt": 0.01, "snapshot_dt": 1.0}
     method_defaults = {"sph": {"alpha": 0.003, "c0": 150.0, "wall": "adami", "collision_a": 0.8,
-                               "collision_b": 0.2},
+                               "collision_b": 0.2, "h_factor": 2.0, "wall_layers": 4},
                        "mps": {"nu": 1e-6}}
 
     # ---------------------------------------------------------------- parameters
@@ -168,8 +193,10 @@ class Wavemaker(Case):
         vertical_wall(walls, flume, x_end, height, dp, layers, facing=-1)
         piston = walls.add_group("piston")
         vertical_wall(walls, piston, x0, height, dp, layers, facing=+1)
+        # the fixed bed and end wall never pull (tensionless); the piston keeps eq 59's tension,
+        # which draws the water after it as it retracts
         extra = {"depth": ny * dp, "stroke": self.stroke(v), "x_end": x_end, "x_absorber": x_absorb,
-                 "piston_travel": (back, fwd)}
+                 "piston_travel": (back, fwd), "tensionless_groups": ("flume",)}
         modifiers = []
         if v["end"] == "sponge":
             top = v["sponge_height"] or 1.5 * h
@@ -185,7 +212,8 @@ class Wavemaker(Case):
             iy = np.rint(fy / dp - 0.5).astype(int)
             taken = (ix >= 0) & (ix % m == 0) & (iy % m == 0) & (iy < ny_s)
             fx, fy = fx[~taken], fy[~taken]
-            extra.update(sponge_porosity=1.0 - 1.0 / m ** 2, sponge_particles=int(pick.sum()))
+            extra.update(sponge_porosity=1.0 - 1.0 / m ** 2, sponge_particles=int(pick.sum()),
+                         tensionless_groups=("flume", "sponge"))
         elif v["end"] == "damping":
             modifiers.append(_core.DampingZone(x_absorb, x_end, v["damping_sigma"]))
             extra["damping_zone"] = (x_absorb, x_end, v["damping_sigma"])
@@ -219,7 +247,8 @@ class WavemakerCiemito(Wavemaker):
                 "stroke": 0.0, "motion_table": "waves_piston_ciemito.csv", "end": "damping",
                 "dp": 0.01, "t_end": 10.0, "output_dt": 0.01, "snapshot_dt": 0.5,
                 "probes": parse_probes("WG1:1.38,0.31@eta;WG2:2.83,0.31@eta")}
-    method_defaults = {"sph": {"alpha": 0.01, "c0": 20.0, "collision_a": 0.8, "collision_b": 0.2},
+    method_defaults = {"sph": {"alpha": 0.01, "c0": 20.0, "wall": "adami", "collision_a": 0.8,
+                               "collision_b": 0.2, "h_factor": 2.0, "wall_layers": 4},
                        "mps": {"nu": 1e-6}}
 
 

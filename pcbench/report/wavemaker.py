@@ -43,7 +43,8 @@ def _stats(r, g) -> waves.WaveStatistics | None:
 
 def _name(r) -> str:
     v = r.manifest["parameters"]
-    return f"{_label(r)} end={v.get('end', '-')} T={v['period']:g} s h={v['depth']:g} m dp={v['dp']:g} m"
+    kernel = f" h_kernel={v['h_factor']:.3g} dp" if "h_factor" in v else ""
+    return f"{_label(r)} end={v.get('end', '-')} T={v['period']:g} s h={v['depth']:g} m dp={v['dp']:g} m{kernel}"
 
 
 def _reflection(r):

@@ -68,6 +68,8 @@ studies:
       thesis-wall: {case: wavemaker, method: sph, set: {end: wall}}
       thesis-sponge: {case: wavemaker, method: sph, set: {end: sponge}}
       thesis-damping: {case: wavemaker, method: sph, set: {end: damping}}
+      # the thesis' kernel (h = sqrt(2) dp, Table 1) beside the flume default h = 2 dp
+      thesis-damping-kernel1.41: {case: wavemaker, method: sph, set: {end: damping, h_factor: 1.4142135623730951, wall_layers: 3}}
       tf-T1.0: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, alpha: 0.01, period: 1.0, wave_height: 0.015, end: damping, flume_length: 5.0, t_end: 15, probes: "G1:1.2,0.3@eta;G2:1.5,0.3@eta"}}
       tf-T1.5: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, alpha: 0.01, period: 1.5, wave_height: 0.02, end: damping, flume_length: 6.0, t_end: 18, probes: "G1:1.2,0.3@eta;G2:1.8,0.3@eta"}}
       tf-T2.0: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, alpha: 0.01, period: 2.0, wave_height: 0.02, end: damping, flume_length: 7.0, t_end: 22, probes: "G1:1.2,0.3@eta;G2:2.0,0.3@eta"}}
