@@ -28,7 +28,8 @@ BAD = [
      "allowed: @force with sph"),
     (["run", "hydrostatic", "--set", "probes=F:0.5,0.3@force"], "probes", "no wall within 3 dp"),
     (["run", "dambreak", "--set", "wall_layers=2"], "wall_layers", "wall_layers >= 3 for SPH"),
-    (["run", "wavemaker", "--set", "h_factor=2"], "wall_layers", "wall_layers >= 4 for SPH"),
+    (["run", "dambreak", "--set", "h_factor=2"], "wall_layers", "wall_layers >= 4 for SPH"),
+    (["run", "wavemaker", "--set", "wall_layers=3"], "wall_layers", "wall_layers >= 4 for SPH"),
 ]
 
 
