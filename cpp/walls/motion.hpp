@@ -129,8 +129,8 @@ struct WallGroup {
   // collision model (thesis eq 35): activation range a*dp (0 = off for this group), restitution b
   double collision_a = 0.0, collision_b = 0.0;
   // Adami wall (thesis eq 59): whether this group's particles keep a negative extrapolated
-  // pressure where the method allows it (SPHParams::wall_tension); off for free-standing rods
-  // such as a sponge's, whose dry tops would otherwise pull the free surface into them
+  // pressure where the method allows it (SPHParams::wall_tension); off for fixed walls whose dry
+  // particles above the water line would otherwise pull the surface (a flume's bed, end wall, sponge)
   bool tension = true;
 };
 

@@ -212,8 +212,8 @@ class Wavemaker(Case):
             iy = np.rint(fy / dp - 0.5).astype(int)
             taken = (ix >= 0) & (ix % m == 0) & (iy % m == 0) & (iy < ny_s)
             fx, fy = fx[~taken], fy[~taken]
-            extra.update(sponge_porosity=1.0 - 1.0 / m ** 2, sponge_particles=int(pick.sum()),
-                         tensionless_groups=("flume", "sponge"))
+            extra.update(sponge_porosity=1.0 - 1.0 / m ** 2, sponge_particles=int(pick.sum()))
+            extra["tensionless_groups"] += ("sponge",)
         elif v["end"] == "damping":
             modifiers.append(_core.DampingZone(x_absorb, x_end, v["damping_sigma"]))
             extra["damping_zone"] = (x_absorb, x_end, v["damping_sigma"])
