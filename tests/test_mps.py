@@ -50,6 +50,23 @@ def test_gradient_of_linear_field_matches_analytic_value(weight):
     assert np.max(np.abs(gy[inside] / -2.0 - 1.0)) < OPERATOR_TOL
 
 
+@pytest.mark.parametrize("weight", WEIGHTS)
+def test_corrected_gradient_is_exact_for_a_linear_field_at_the_cut_edge_of_the_lattice(weight):
+    # the top row of a lattice block has neighbours on one side only, like a free-surface particle:
+    # eq 8 reads half the vertical gradient there; the corrective matrix restores it
+    n, dp, re = 12, 0.01, 2.1 * 0.01
+    x, y = lattice(n, dp)
+    phi = 3.0 * x - 2.0 * y + 1.0
+    top = (np.abs(y - y.max()) < 1e-9) & (x > x.min() + re) & (x < x.max() - re)
+    raw = np.asarray(_core.mps_gradient(x, y, phi, re, dp, weight)[1])
+    gx, gy = (np.asarray(a) for a in _core.mps_gradient(x, y, phi, re, dp, weight, corrected=True))
+    print(f"{weight}: top-row d(phi)/dy eq 8 {raw[top].mean():.3f}, corrected {gy[top].mean():.3f} (exact -2)")
+    assert top.sum() >= 4
+    assert np.max(np.abs(raw[top] / -2.0 - 1.0)) > 0.3
+    assert np.max(np.abs(gy[top] / -2.0 - 1.0)) < 1e-9
+    assert np.max(np.abs(gx[top] / 3.0 - 1.0)) < 1e-9
+
+
 def test_lattice_constants_of_a_fully_supported_particle():
     # 12 neighbours within 2.1 dp, 48 within 4.1 dp on the square lattice; lambda0 between the
     # nearest and the farthest squared distance

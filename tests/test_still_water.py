@@ -14,10 +14,11 @@ Measured (dp 0.025, 20 s, this commit):
   their own continuity density).
 - SPH-Adami: KE 3e-25 M g h, no crossing; F +0.05 %, P +1.38 % of rho g h (+1.34 % at dp 0.0125):
   the deeper wall layers carry part of the load, so the first layer's pressure overstates it.
-- MPS: stopped as unstable at t = 9.68 s (a particle left the domain), its kinetic energy at
-  0.047 M g h by 5-10 s; at dp 0.0125 (55 s a run) it completes but
-  KE reaches 1.7e-3 M g h, one particle crosses a wall and P reads -1.8 % of rho g h (+0.7 % of
-  rho g (h - dp/2): its surface particles carry P = 0 dp/2 below the surface).
+- MPS (corrected gradient, negative pressures clipped): completes the 20 s with no crossing, its
+  kinetic energy at 3.6e-5 M g h over 5-10 s and 1.6e-5 over the last 5 s (the bound is 1e-5);
+  P reads -5.1 % of rho g h, of which -5 % is its surface particles carrying P = 0 dp/2 below
+  the surface. The scheme before (uncorrected P_min gradient, no clip) stopped as unstable at
+  t = 9.68 s (a particle left the domain).
 """
 import numpy as np
 import pytest
@@ -34,13 +35,13 @@ KE_GROWTH = 2.0
 KE_BOUND = 1e-5     # x M g h
 P_TOL = 0.01
 
-MPS_UNSTABLE = ("measured at dp 0.025: MPS stops as unstable at t = 9.68 s (a particle left the domain), "
-                "KE 0.047 M g h by 5-10 s; at dp 0.0125 it completes but KE reaches 1.7e-3 M g h and one "
-                "particle crosses a wall. Variants at dp 0.025 that complete keep KE at 4e-4 to 1e-2 M g h "
-                "(the bound is 1e-5): beta1 0.95 4.3e-4 (P -3.1 %), beta1 0.9 1.7e-3, relaxation 0.05 "
-                "2.3e-3 (P -7.6 %), relaxation 0.1 6.6e-3 (P -17 %), dt_max 5e-4 8.5e-3; relaxation 0.2, "
-                "collision b 0, the Koshizuka weight and the CMPS gradient go unstable")
-XFAIL_LOAD = {"mps": MPS_UNSTABLE}
+MPS_NOISY = ("measured at dp 0.025: MPS completes 20 s without a wall crossing, but its kinetic energy "
+                "stays at 3.6e-5 M g h over 5-10 s and 1.6e-5 over the last 5 s (bound 1e-5), and its wall "
+                "pressure reads -5.1 % of rho g h (its surface particles carry P = 0 dp/2 below the surface: "
+                "-5 % at 10 particles deep). Variants at dp 0.025: dt_max 5e-4 6.4e-6 M g h but P +1.6 %; "
+                "a collision range of 0.9 dp 5e-4; the scheme before the corrected gradient and the pressure "
+                "clip went unstable at t = 9.68 s")
+XFAIL_LOAD = {"mps": MPS_NOISY}
 
 
 @pytest.fixture(scope="module")
@@ -74,7 +75,7 @@ def _marks(model, reason_map):
 
 
 @pytest.mark.acceptance
-@pytest.mark.parametrize("model", [_marks(m, {"mps": MPS_UNSTABLE}) for m in MODELS])
+@pytest.mark.parametrize("model", [_marks(m, {"mps": MPS_NOISY}) for m in MODELS])
 def test_still_water_kinetic_energy_stays_bounded_for_20_s_without_wall_crossing(still, model):
     r = still(model)
     ts, last, mid = _windows(r)

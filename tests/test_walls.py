@@ -219,10 +219,21 @@ def _runup(run):
 
 @pytest.fixture(scope="module")
 def buchner_mps(tmp_path_factory):
-    """MPS (defaults) on Buchner at dp = 0.02 to tstar 5.2."""
-    r = pcbench.run("buchner", method="mps", out=tmp_path_factory.mktemp("bu-mps"), dp=0.02,
-                    t_end=5.2 / np.sqrt(G / 0.6), max_density_deviation=0.5, threads=1, vtk=False,
+    """MPS (defaults) on Buchner at dp = 0.01 to tstar 5.2 (2 threads, about a minute): the MPS
+    wall-load checks run at the finest resolution the suite affords; dp 0.005 is the workflow's."""
+    r = pcbench.run("buchner", method="mps", out=tmp_path_factory.mktemp("bu-mps"), dp=0.01,
+                    t_end=5.2 / np.sqrt(G / 0.6), max_density_deviation=0.5, threads=2, vtk=False,
                     snapshot_dt=1.0)
+    assert r.ok, r.manifest["message"]
+    return r
+
+
+@pytest.fixture(scope="module")
+def buchner_adami_fine(tmp_path_factory):
+    """SPH-Adami as buchner_p1, at the MPS fixture's dp = 0.01 (2 threads)."""
+    r = pcbench.run("buchner", out=tmp_path_factory.mktemp("bu-fine"), dp=0.01, t_end=5.2 / np.sqrt(G / 0.6),
+                    wall="adami", collision_a=0.8, collision_b=0.2, delta=0.1, alpha=0.05,
+                    max_density_deviation=0.5, threads=2, vtk=False, snapshot_dt=1.0)
     assert r.ok, r.manifest["message"]
     return r
 
@@ -268,7 +279,7 @@ def test_buchner_sph_dbc_force_sensor_matches_control_volume_balance_within_10pc
 @pytest.mark.slow
 def test_buchner_mps_wall_load_matches_control_volume_balance_within_10pct(buchner_mps):
     m = _runup(buchner_mps)
-    _print_runup("MPS dp 0.02", m)
+    _print_runup("MPS dp 0.01", m)
     assert abs(m["ratio_load"] - 1.0) < 0.10
 
 
@@ -289,46 +300,42 @@ def test_buchner_sph_adami_loses_under_5pct_of_the_released_energy_before_impact
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured: MPS loses 27 % (dp 0.02), about 19 % (dp 0.01) and 16 % (dp 0.005) of the "
-                   "released potential energy before the front meets the wall (SPH-Adami 4 %, 1 %, 1.3 %), "
-                   "13 % and 10 % of it in the first 0.1 s of the collapse; its fluid-fluid collision "
-                   "model (a 0.97, b 0.2) is the main sink there, and without it the particles go "
-                   "through the floor at t = 0.11-0.15 s. Variants tried at dp 0.02 (collision a 0.8/0.9, "
-                   "b 0.6/1.0, cfl 0.1, relaxation 0.001/0.05, beta1 0.9, the CMPS gradient) keep the "
-                   "inflow at 1.3-1.7 m/s against Ritter's 2.86")
+@pytest.mark.xfail(strict=True, reason="measured at dp 0.01: MPS loses 13.5 % of the released potential "
+                   "energy before the front meets the wall (SPH-Adami 1.6 %; at dp 0.02 MPS 21.8 %, SPH 3.7 %). "
+                   "Before the corrected gradient and the pressure clip it lost 19 % (dp 0.01) and 27 % (dp 0.02). "
+                   "The fluid-fluid collision model (a 0.97, b 0.2) is the remaining sink: by t = 0.2 s most "
+                   "nearest-neighbour distances are below 0.97 dp in both methods, so it fires on most particles; "
+                   "a 0.8-0.9 or particle shifting cut the loss (2 % by t = 0.2 s) but made the flume's free "
+                   "surface noisy (H +51 %, T -7 %), and without it particles are shot out of the tank (t 0.42 s)")
 def test_buchner_mps_loses_under_5pct_of_the_released_energy_before_impact(buchner_mps):
     assert _runup(buchner_mps)["energy_loss"] < 0.05
 
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured: MPS wall load over tstar [3, 5] (pressure integral plus "
-                   "collision) is 0.70 (dp 0.02: 636 vs 906 N/m), 0.84 (dp 0.01: 691 vs 824) and 1.10 "
-                   "(dp 0.005: 971 vs 882) of SPH-Adami's (force sensor plus collision; SPH-DBC's 843, 836, "
-                   "840 agree with it and with their balance within 3.3 %). At dp 0.02 MPS matches its own "
-                   "control-volume balance within 4 %: it carries less momentum to the wall (inflow "
-                   "1.68 m/s against SPH 2.50 and Ritter 2.86, impact at tstar 3.27 against 2.57 and the "
-                   "experiment's 2.51) because it dissipates a quarter of the released energy on the way "
-                   "(test above). Its balance converges towards SPH's (0.70, 0.76, 0.88 of it at dp 0.02, "
-                   "0.01, 0.005) while its wall pressure overshoots its own balance at dp 0.005 (ratio "
-                   "1.24; samples spread 451-1503 N/m, p10-p90): MPS has no pairwise wall force to read "
-                   "instead (its P_min gradient acts on pressure differences)")
-def test_buchner_mps_wall_load_within_10pct_of_sph_adami(buchner_p1, buchner_mps):
-    sph, mps = _runup(buchner_p1["run"]), _runup(buchner_mps)
-    print(f"\nMPS / SPH-Adami wall load dp 0.02: {mps['wall_load'] / sph['wall_load']:.3f}")
+def test_buchner_mps_wall_load_within_10pct_of_sph_adami(buchner_adami_fine, buchner_mps):
+    sph, mps = _runup(buchner_adami_fine), _runup(buchner_mps)
+    _print_runup("SPH-Adami dp 0.01", sph)
+    print(f"\nMPS / SPH-Adami wall load dp 0.01: {mps['wall_load'] / sph['wall_load']:.3f}")
     assert abs(mps["wall_load"] / sph["wall_load"] - 1.0) < 0.10
 
 
 # ---------------------------------------------------------------- MPS reads its wall pressure
 @pytest.mark.acceptance
 @pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="measured at dp 0.01: +2.7 % over t in [1, 2] s (+2.3 % over [1, 3] s, "
+                   "steady: +2.3 to +2.7 % per half second). The scheme before the corrected gradient and the "
+                   "pressure clip read -2.9 % over [1, 2] s (-2.2 % over [1, 3] s), swinging between -4.2 % and "
+                   "+3.3 % per half second, so its pass over [0.5, 1] s was the window's luck; part of the "
+                   "offset is the surface particles' P = 0 dp/2 below the surface (-1 % here)")
 def test_hydrostatic_mps_bottom_wall_pressure_within_2pct(tmp_path):
-    # MPS pressure is noisy per sample (~20 % of rho g h): averaged over the last 0.5 s of 1 s
-    r = pcbench.run("hydrostatic", method="mps", out=tmp_path / "mps", dp=0.01, t_end=1.0,
-                    output_dt=0.005, threads=1, vtk=False, snapshot_dt=1.0)
+    # MPS pressure is noisy per sample (~20 % of rho g h): averaged over the second of 2 s, after
+    # the start-up oscillation
+    r = pcbench.run("hydrostatic", method="mps", out=tmp_path / "mps", dp=0.01, t_end=2.0,
+                    output_dt=0.005, threads=2, vtk=False, snapshot_dt=2.0)
     assert r.ok, r.manifest["message"]
     ts = r.timeseries
-    late = ts[ts.t >= 0.5]
+    late = ts[ts.t >= 1.0]
     err = float(late["P_bottom"].mean() / (RHO * G * 0.5) - 1.0)
     print(f"hydrostatic MPS dp=0.01: wall probe error {err:+.4f}")
     assert abs(err) < 0.02

@@ -200,10 +200,6 @@ def test_ciemito_gauges_match_experiment_rms_within_15pct_and_crests_within_50ms
 # ------------------------------------------------------------------ MPS runs the flume
 @pytest.mark.acceptance
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured at dp 0.03 (10 particles deep), T 1.5 s, gauge at 1.2 m: "
-                   "H 0.0245 m vs Biesel 0.0300 m (-18 %), zero-crossing period 1.35 s over the 2 waves "
-                   "of the window (a hysteresis of up to 5 mm changes neither); 2 us/particle-step. MPS "
-                   "damps the wave as it damps the dam-break surge (the Buchner energy budget)")
 def test_mps_piston_wave_height_matches_biesel_within_10pct(tmp_path):
     T, H = 1.5, 0.03
     x = 1.2

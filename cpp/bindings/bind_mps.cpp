@@ -28,6 +28,8 @@ void register_mps(py::module_& m) {
       .def_readwrite("ppe_tol", &MPSParams::ppe_tol).def_readwrite("ppe_max_iter", &MPSParams::ppe_max_iter)
       .def_readwrite("preconditioner", &MPSParams::preconditioner)
       .def_readwrite("gradient", &MPSParams::gradient)
+      .def_readwrite("gradient_correction", &MPSParams::gradient_correction)
+      .def_readwrite("clip_negative_pressure", &MPSParams::clip_negative_pressure)
       .def_readwrite("cfl", &MPSParams::cfl).def_readwrite("dt_max", &MPSParams::dt_max)
       .def_readwrite("collision_a", &MPSParams::collision_a)
       .def_readwrite("collision_b", &MPSParams::collision_b)
@@ -40,7 +42,9 @@ void register_mps(py::module_& m) {
         py::arg("dp"), py::arg("weight"),
         "MPS Laplacian (eq 10) of phi at every particle; n0, lambda0 from the square lattice of dp.");
   m.def("mps_gradient", &mps::gradient, py::arg("x"), py::arg("y"), py::arg("phi"), py::arg("re"),
-        py::arg("dp"), py::arg("weight"), "MPS gradient (eq 8, no P_min correction): (gx, gy).");
+        py::arg("dp"), py::arg("weight"), py::arg("corrected") = false,
+        "MPS gradient (eq 8, no P_min correction): (gx, gy); corrected: times the corrective matrix "
+        "(Khayyer & Gotoh 2011).");
   m.def("mps_lattice_constants", &mps::lattice_constants, py::arg("re"), py::arg("dp"), py::arg("weight"),
         "(n0, lambda0, N0) of a fully supported particle of the square lattice (eq 11-12).");
 }

@@ -263,8 +263,9 @@ void MPSBase::solve_ppe() {
   interval_iters_max_ = std::max(interval_iters_max_, last_iters_);
   interval_resid_max_ = std::max(interval_resid_max_, last_resid_);
   const std::size_t n = s_.size();
+  const double p_floor = p_.clip_negative_pressure ? 0.0 : -std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) s_.p[i] = unknown_[i] >= 0 ? x_[unknown_[i]] : 0.0;
+  for (std::size_t i = 0; i < n; ++i) s_.p[i] = unknown_[i] >= 0 ? std::max(x_[unknown_[i]], p_floor) : 0.0;
 }
 
 // u = u* - dt/rho0 grad P (eq 8 with re_n and P_min_i, the minimum over i and its fluid/wall
@@ -276,7 +277,10 @@ void MPSBase::pressure_update(double dt) {
   const std::size_t n = s_.size();
   const double c = kDim / lat_n_.n0 * dt / p_.rho0;
   const bool cmps = p_.gradient == PressureGradient::CMPS;
+  const bool correct = p_.gradient_correction;
   pmin_.resize(n);
+  if (correct) { cxx_.assign(n, 1.0); cxy_.assign(n, 0.0); cyy_.assign(n, 1.0); }
+  const double c_moment = kDim / lat_n_.n0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     double pmin = s_.p[i];
@@ -286,6 +290,19 @@ void MPSBase::pressure_update(double dt) {
         if (s_.kind[j] != DUMMY) pmin = std::min(pmin, s_.p[j]);
       }
     pmin_[i] = pmin;
+    if (correct && s_.kind[i] == FLUID) {
+      // moment matrix over the gradient's neighbours (dummies left out, as in the gradient)
+      double mxx = 0, mxy = 0, myy = 0;
+      const double xi = s_.x[i], yi = s_.y[i];
+      for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
+        const std::size_t j = nb_.n_j[k];
+        if (s_.kind[j] == DUMMY) continue;
+        const double dx = s_.x[j] - xi, dy = s_.y[j] - yi;
+        mxx += nb_.n_ex[k] * dx; mxy += nb_.n_ex[k] * dy; myy += nb_.n_ey[k] * dy;
+      }
+      const auto cm = mps::corrective_matrix(c_moment * mxx, c_moment * mxy, c_moment * myy);
+      cxx_[i] = cm[0]; cxy_[i] = cm[1]; cyy_[i] = cm[2];
+    }
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -298,6 +315,10 @@ void MPSBase::pressure_update(double dt) {
       const double dpj = cmps ? (pi + s_.p[j]) - (pmin + pmin_[j]) : s_.p[j] - pmin;
       gx += dpj * nb_.n_ex[k];
       gy += dpj * nb_.n_ey[k];
+    }
+    if (correct) {
+      const double cx = cxx_[i] * gx + cxy_[i] * gy, cy = cxy_[i] * gx + cyy_[i] * gy;
+      gx = cx; gy = cy;
     }
     const double vx = ustar_x_[i] - c * gx, vy = ustar_y_[i] - c * gy;
     s_.vx[i] = vx;
@@ -334,7 +355,7 @@ std::size_t MPSBase::method_heap_bytes() const {
   };
   std::size_t b = nb_bytes(nb_);
   for (const auto& l : nb_local_) b += nb_bytes(l);
-  for (const auto* v : {&n_, &p_by_id_, &ustar_x_, &ustar_y_, &x0_, &pmin_}) b += v->capacity() * sizeof(double);  // p_by_id_: the base's sort scratch
+  for (const auto* v : {&n_, &p_by_id_, &ustar_x_, &ustar_y_, &x0_, &pmin_, &cxx_, &cxy_, &cyy_}) b += v->capacity() * sizeof(double);  // p_by_id_: the base's sort scratch
   b += (count_n_.capacity() + unknown_.capacity() + row_particle_.capacity() + row_nnz_.capacity()) * sizeof(std::int32_t);
   b += surface_.capacity();
   b += static_cast<std::size_t>(A_.nonZeros()) * (sizeof(double) + sizeof(int)) +
@@ -395,7 +416,8 @@ std::vector<double> laplacian_t(const std::vector<double>& x, const std::vector<
 
 template <class W>
 std::pair<std::vector<double>, std::vector<double>> gradient_t(const std::vector<double>& x, const std::vector<double>& y,
-                                                               const std::vector<double>& phi, double re, double dp) {
+                                                               const std::vector<double>& phi, double re, double dp,
+                                                               bool corrected) {
   const W wf(re);
   const LatticeConstants c = lattice_constants(wf, dp);
   std::vector<double> gx(x.size(), 0.0), gy(x.size(), 0.0);
@@ -405,6 +427,19 @@ std::pair<std::vector<double>, std::vector<double>> gradient_t(const std::vector
     gy[i] += f * dy;
   });
   for (std::size_t i = 0; i < x.size(); ++i) { gx[i] *= kDim / c.n0; gy[i] *= kDim / c.n0; }
+  if (corrected) {
+    std::vector<double> mxx(x.size(), 0.0), mxy(x.size(), 0.0), myy(x.size(), 0.0);
+    for_pairs(x, y, wf, [&](std::size_t i, std::size_t, double dx, double dy, double w) {
+      const double f = w / (dx * dx + dy * dy);
+      mxx[i] += f * dx * dx; mxy[i] += f * dx * dy; myy[i] += f * dy * dy;
+    });
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double k = kDim / c.n0;
+      const auto cm = corrective_matrix(k * mxx[i], k * mxy[i], k * myy[i]);
+      const double ax = cm[0] * gx[i] + cm[1] * gy[i], ay = cm[1] * gx[i] + cm[2] * gy[i];
+      gx[i] = ax; gy[i] = ay;
+    }
+  }
   return {gx, gy};
 }
 
@@ -421,11 +456,11 @@ std::vector<double> laplacian(const std::vector<double>& x, const std::vector<do
 
 std::pair<std::vector<double>, std::vector<double>> gradient(const std::vector<double>& x, const std::vector<double>& y,
                                                              const std::vector<double>& phi, double re, double dp,
-                                                             const std::string& weight) {
+                                                             const std::string& weight, bool corrected) {
   if (phi.size() != x.size()) throw std::invalid_argument("phi and x differ in length");
-  if (weight == "sextic") return gradient_t<Sextic>(x, y, phi, re, dp);
-  if (weight == "koshizuka") return gradient_t<Koshizuka>(x, y, phi, re, dp);
-  if (weight == "gaussian") return gradient_t<Gaussian>(x, y, phi, re, dp);
+  if (weight == "sextic") return gradient_t<Sextic>(x, y, phi, re, dp, corrected);
+  if (weight == "koshizuka") return gradient_t<Koshizuka>(x, y, phi, re, dp, corrected);
+  if (weight == "gaussian") return gradient_t<Gaussian>(x, y, phi, re, dp, corrected);
   throw std::invalid_argument("unknown MPS weight '" + weight + "'");
 }
 

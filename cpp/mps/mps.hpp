@@ -31,6 +31,13 @@ struct MPSParams {
   int ppe_max_iter = 1000;
   PPEPreconditioner preconditioner = PPEPreconditioner::Jacobi;
   PressureGradient gradient = PressureGradient::PMin;
+  /// Multiply the gradient by the inverse of its own moment matrix, C_i = (d/n0 sum w r (x) r / r^2)^-1
+  /// (corrective matrix, Khayyer & Gotoh 2011), so that it is exact for linear fields also where the
+  /// support is cut by the free surface or the dummy layers.
+  bool gradient_correction = true;
+  /// Set negative solved pressures to 0 before the velocity correction (Koshizuka & Oka 1996): the
+  /// pressure then only pushes, never pulls particles into clusters.
+  bool clip_negative_pressure = true;
   double cfl = 0.2;                ///< dt <= cfl dp / v_max
   double dt_max = 1e-3;
   double collision_a = 0.97;       ///< fluid-fluid collision range a dp (eq 35); 0 = off
@@ -46,11 +53,13 @@ namespace mps {
 std::vector<double> laplacian(const std::vector<double>& x, const std::vector<double>& y,
                               const std::vector<double>& phi, double re, double dp,
                               const std::string& weight);
-/// Eq 8 gradient (without the P_min correction) at every particle: (gx, gy).
+/// Eq 8 gradient (without the P_min correction) at every particle: (gx, gy); `corrected` multiplies
+/// it by the corrective matrix (MPSParams::gradient_correction).
 std::pair<std::vector<double>, std::vector<double>> gradient(const std::vector<double>& x,
                                                              const std::vector<double>& y,
                                                              const std::vector<double>& phi, double re,
-                                                             double dp, const std::string& weight);
+                                                             double dp, const std::string& weight,
+                                                             bool corrected = false);
 /// n0, lambda0 and N0 of the square lattice for a weight and radius.
 std::vector<double> lattice_constants(double re, double dp, const std::string& weight);
 }  // namespace mps

@@ -141,6 +141,7 @@ class MPSBase : public Solver {
 
   std::vector<double> n_, ustar_x_, ustar_y_, x0_;
   std::vector<double> pmin_;              // P_min of each particle over its non-dummy neighbours
+  std::vector<double> cxx_, cxy_, cyy_;   // corrective matrix of the gradient (gradient_correction)
   std::vector<std::int32_t> count_n_;     // N_i: neighbours within re_n
   std::vector<std::uint8_t> surface_;
   std::vector<std::int32_t> unknown_;     // PPE row of particle i, -1 = Dirichlet P = 0 / dummy

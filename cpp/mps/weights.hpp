@@ -2,6 +2,7 @@
 // Unlike SPH kernels they are not normalised: every MPS operator divides by n0 (eq 8-10).
 // Chosen at compile time (a template parameter of the MPS solver).
 #pragma once
+#include <array>
 #include <algorithm>
 #include <cmath>
 
@@ -67,6 +68,15 @@ LatticeConstants lattice_constants(const W& wf, double dp) {
     }
   c.lambda0 = c.n0 > 0 ? s2 / c.n0 : 0.0;
   return c;
+}
+
+/// Corrective matrix of the gradient (Khayyer & Gotoh 2011): C = M^-1 of the moment matrix
+/// M = d/n0 sum_j w_ij r_ij (x) r_ij / r_ij^2 (= I on the full lattice). Neighbours that do not span
+/// both directions (det M <= 1/4: a splash, a one-row jet) keep C = I. Returns (cxx, cxy, cyy).
+inline std::array<double, 3> corrective_matrix(double mxx, double mxy, double myy) {
+  const double det = mxx * myy - mxy * mxy;
+  if (!(det > 0.25)) return {1.0, 0.0, 1.0};
+  return {myy / det, -mxy / det, mxx / det};
 }
 
 }  // namespace pcbench::mps

@@ -43,6 +43,11 @@ PARAMS = ParamSet([
           "P_min_i (Koshizuka & Oka 1996, the thesis); cmps = (P_i + P_j) - (P_min_i + P_min_j), "
           "antisymmetric, conserving momentum (Khayyer & Gotoh 2008)", kind=str, choices=("pmin", "cmps"),
           cpp=True),
+    Param("gradient_correction", True, "-", "multiply the pressure gradient by the inverse of its "
+          "moment matrix (corrective matrix, Khayyer & Gotoh 2011): exact for linear pressure also "
+          "where the free surface or the dummy layers cut the support", kind=bool, cpp=True),
+    Param("clip_negative_pressure", True, "-", "set negative solved pressures to 0 (Koshizuka & Oka "
+          "1996): the pressure only pushes particles apart", kind=bool, cpp=True),
     Param("cfl", 0.2, "-", "Courant number: dt <= cfl dp / v_max", low=0.0, high=1.0, low_open=True, cpp=True),
     Param("dt_max", 1e-3, "s", "largest time step", low=0.0, low_open=True, high=1.0, cpp=True),
     Param("collision_a", 0.97, "dp", "collision range a dp (eq 35; Lee et al. via the thesis: 0.97); "
