@@ -74,7 +74,10 @@ studies:
       tf-T1.5: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, alpha: 0.01, period: 1.5, wave_height: 0.02, end: damping, flume_length: 6.0, t_end: 18, probes: "G1:1.2,0.3@eta;G2:1.8,0.3@eta"}}
       tf-T2.0: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, alpha: 0.01, period: 2.0, wave_height: 0.02, end: damping, flume_length: 7.0, t_end: 22, probes: "G1:1.2,0.3@eta;G2:2.0,0.3@eta"}}
       tf-T3.0: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, alpha: 0.01, period: 3.0, wave_height: 0.02, end: damping, flume_length: 9.0, t_end: 30, probes: "G1:1.2,0.3@eta;G2:2.4,0.3@eta"}}
+      tf-mps-T1.0: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 1.0, wave_height: 0.015, end: damping, flume_length: 5.0, t_end: 15, probes: "G1:1.2,0.3@eta;G2:1.5,0.3@eta"}}
       tf-mps-T1.5: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 1.5, wave_height: 0.02, end: damping, flume_length: 6.0, t_end: 18, probes: "G1:1.2,0.3@eta;G2:1.8,0.3@eta"}}
+      tf-mps-T2.0: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 2.0, wave_height: 0.02, end: damping, flume_length: 7.0, t_end: 22, probes: "G1:1.2,0.3@eta;G2:2.0,0.3@eta"}}
+      tf-mps-T3.0: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 3.0, wave_height: 0.02, end: damping, flume_length: 9.0, t_end: 30, probes: "G1:1.2,0.3@eta;G2:2.4,0.3@eta"}}
       # runtime against error: thesis flume with a damping zone, 20 s, c0 x dp (error against the costliest)
       rte-c0150-dp0.04: {case: wavemaker, method: sph, set: {end: damping, t_end: 20, c0: 150, dp: 0.04}}
       rte-c0150-dp0.02: {case: wavemaker, method: sph, set: {end: damping, t_end: 20, c0: 150, dp: 0.02}}
