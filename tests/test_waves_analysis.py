@@ -150,6 +150,25 @@ def test_zero_up_crossing_skip_and_time_window_drop_waves():
     assert w.n_waves == 9 and _rel(w.crossing_times[0], 3.0) < 0.01
 
 
+def test_first_harmonic_height_ignores_noise_and_a_bound_harmonic_that_raise_the_crest_to_trough_height():
+    # H 0.015 m at T 1.5 s plus a second harmonic (Stokes-like, 20 % of the amplitude) and white
+    # noise of 1.5 mm std (the MPS gauge at dp 0.02): crest-to-trough heights read high, the
+    # first harmonic is the 0.015 m put in
+    rng = np.random.default_rng(3)
+    T, H = 1.5, 0.015
+    t = np.arange(0.0, 6 * T, 0.01)
+    w = 2 * np.pi / T
+    eta = 0.5 * H * np.cos(w * t - 0.4) + 0.1 * H * np.cos(2 * w * t) + 0.0015 * rng.standard_normal(t.size)
+    zc = waves.zero_up_crossing(t, eta, hysteresis=0.004).H_mean
+    fh = waves.first_harmonic_height(t, eta, T)
+    print(f"zero-crossing H {zc:.4f}, first harmonic {fh:.4f} (put in {H})")
+    assert zc > 1.1 * H
+    assert abs(fh / H - 1) < 0.01
+    assert waves.first_harmonic_height(t, 0.02 + 0.5 * H * np.sin(w * t), T, t_start=3.0) == pytest.approx(H, rel=1e-9)
+    with pytest.raises(ValueError, match="less than one period"):
+        waves.first_harmonic_height(t, eta, T, t_start=8.0)
+
+
 def test_zero_up_crossing_hysteresis_ignores_noise_crossings():
     T, a, noise = 1.3, 0.05, 0.03 * 0.05
     t = np.arange(0.0, 30.0 * T + 0.5, 0.002)

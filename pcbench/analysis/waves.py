@@ -270,6 +270,20 @@ def _harmonic_phase(t, eta, omega):
     return np.arctan2(b, a)
 
 
+def first_harmonic_height(t, eta, T, t_start=None, t_end=None):
+    """Height 2 A of the first harmonic at the piston period T: the least-squares fit
+    eta ~ A cos(2 pi t / T - theta) + c over the window (whole periods are best). This is the
+    quantity of first-order theory (Biesel's H / S, thesis eq 61): unlike the zero up-crossing
+    crest-to-trough height it is not raised by free-surface noise or bound higher harmonics."""
+    t, (eta,) = _window(t, [eta], t_start, t_end)
+    if t.size < 4 or t[-1] - t[0] < T:
+        raise ValueError(f"the window holds less than one period T = {T:g} s")
+    omega = 2.0 * np.pi / T
+    basis = np.column_stack([np.cos(omega * t), np.sin(omega * t), np.ones_like(t)])
+    (a, b, _), *_ = np.linalg.lstsq(basis, eta, rcond=None)
+    return float(2.0 * np.hypot(a, b))
+
+
 def phase_lag_wavelength(t, eta1, eta2, dx, T, L_guess=None, t_start=None, t_end=None):
     """Wavelength [m] from the phase lag of the fundamental between two gauges, gauge 2 at
     dx [m] downstream of gauge 1 (wave travelling from 1 to 2).

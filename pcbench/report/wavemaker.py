@@ -41,6 +41,16 @@ def _stats(r, g) -> waves.WaveStatistics | None:
         return None
 
 
+def _first_harmonic(r, g) -> float | None:
+    """First-harmonic height at the piston period over the same window as _stats."""
+    ts = r.timeseries
+    try:
+        return waves.first_harmonic_height(ts.t.to_numpy(), ts[g["name"]].to_numpy(), r.manifest["parameters"]["period"],
+                                           t_start=_arrival(r.manifest["parameters"], g["x"]))
+    except ValueError:
+        return None
+
+
 def _name(r) -> str:
     v = r.manifest["parameters"]
     kernel = f" h_kernel={v['h_factor']:.3g} dp" if "h_factor" in v else ""
@@ -120,23 +130,29 @@ def wavemaker(results: Path, report: Path) -> Section | None:
                     continue
                 k = waves.dispersion_wavenumber(v["period"], v["depth"]) * v["depth"]
                 S = _stroke(r)
-                ratio = st.H_mean / S
+                H1 = _first_harmonic(r, g[0])
+                if H1 is None:
+                    continue
+                ratio = H1 / S      # first-order theory's quantity; the crest-to-trough height beside it
                 theory = float(waves.biesel_height_to_stroke(k))
                 ax.plot(k, ratio, "o" if r.manifest["method"] == "sph" else "s", mfc="none",
                         label=f"{_label(r)} T={v['period']:g} s")
-                rows.append([_name(r), f"{k:.3f}", f"{S:.4f}", f"{st.H_mean:.4f}", f"{ratio:.3f}", f"{theory:.3f}",
-                             f"{100 * (ratio / theory - 1):+.1f}",
-                             f"{100 * st.H_mean / waves.wavelength(v['period'], v['depth']):.2f}"])
-                sec.thresholds.append(Threshold(f"{_name(r)}: |H / H_Biesel - 1| at {g[0]['name']}",
+                rows.append([_name(r), f"{k:.3f}", f"{S:.4f}", f"{H1:.4f}", f"{st.H_mean:.4f}", f"{ratio:.3f}",
+                             f"{theory:.3f}", f"{100 * (ratio / theory - 1):+.1f}",
+                             f"{100 * (st.H_mean / S / theory - 1):+.1f}",
+                             f"{100 * H1 / waves.wavelength(v['period'], v['depth']):.2f}"])
+                sec.thresholds.append(Threshold(f"{_name(r)}: |H1 / H_Biesel - 1| at {g[0]['name']}",
                                                 abs(ratio / theory - 1), 0.10))
             ax.set_xlabel("kh")
             ax.set_ylabel("H / S")
             ax.set_xscale("log")
             _finish(fig, ax, sec, report, "wavemaker_transfer.png",
-                    "Piston transfer function: measured H / S at the first gauge against Biesel over kh "
-                    "(absorbing far end; SPH circles, MPS squares).")
-            sec.tables.append(Table("Transfer function (first gauge)", ["run", "kh", "stroke S [m]", "H [m]",
-                                                                        "H / S", "Biesel", "error %", "H / L %"], rows))
+                    "Piston transfer function: measured first-harmonic height H1 / S at the first gauge "
+                    "against Biesel over kh (absorbing far end; SPH circles, MPS squares).")
+            sec.tables.append(Table("Transfer function (first gauge; H1 first harmonic at the piston period, "
+                                    "H zero up-crossing mean)",
+                                    ["run", "kh", "stroke S [m]", "H1 [m]", "H [m]", "H1 / S", "Biesel",
+                                     "H1 error %", "H error %", "H1 / L %"], rows))
 
         rows = []
         for r in flumes:
