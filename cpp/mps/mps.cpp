@@ -272,7 +272,8 @@ void MPSBase::solve_ppe() {
 // neighbours, in place of P_i: the gradient then only pushes particles apart); x += u dt.
 // With gradient = cmps the pair term is (P_i + P_j) - (P_min_i + P_min_j) (Khayyer & Gotoh 2008),
 // antisymmetric in i, j. Dummy particles (P = 0 by convention, outside the PPE) are left out of
-// the gradient and P_min.
+// the gradient and P_min. With gradient_correction the sum is multiplied by the particle's
+// corrective matrix (Khayyer & Gotoh 2011; mps::corrective_matrix).
 void MPSBase::pressure_update(double dt) {
   const std::size_t n = s_.size();
   const double c = kDim / lat_n_.n0 * dt / p_.rho0;
