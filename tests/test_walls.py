@@ -304,9 +304,11 @@ def test_buchner_sph_adami_loses_under_5pct_of_the_released_energy_before_impact
                    "energy before the front meets the wall (SPH-Adami 1.6 %; at dp 0.02 MPS 21.8 %, SPH 3.7 %). "
                    "Before the corrected gradient and the pressure clip it lost 19 % (dp 0.01) and 27 % (dp 0.02). "
                    "The fluid-fluid collision model (a 0.97, b 0.2) is the remaining sink: by t = 0.2 s most "
-                   "nearest-neighbour distances are below 0.97 dp in both methods, so it fires on most particles; "
-                   "a 0.8-0.9 or particle shifting cut the loss (2 % by t = 0.2 s) but made the flume's free "
-                   "surface noisy (H +51 %, T -7 %), and without it particles are shot out of the tank (t 0.42 s)")
+                   "nearest-neighbour distances are below 0.97 dp in both methods, so it fires on most particles. "
+                   "A collision range of 0.8 dp cuts the loss at dp 0.02 to 4 % by t = 0.2 s (default 13 %; 2 % "
+                   "with particle shifting added) but makes the flume's free surface noisy (zero-crossing "
+                   "period 1.12 s for the piston's 1.5 s), and without fluid-fluid collisions particles are "
+                   "shot out of the tank (t = 0.42 s)")
 def test_buchner_mps_loses_under_5pct_of_the_released_energy_before_impact(buchner_mps):
     assert _runup(buchner_mps)["energy_loss"] < 0.05
 
