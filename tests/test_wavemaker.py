@@ -1,7 +1,9 @@
 """Wave flume (cases wavemaker, wavemaker_ciemito): piston waves against linear theory (Biesel's
 transfer function, thesis eq 61; Airy dispersion), absorption by the far end (Goda & Suzuki 1976),
 and the CIEMito experiment. Coarse, shallow set-ups (h = 0.3 m, dp = 0.02 m, c0 = 17 m/s ~ 10
-sqrt(g h), the case's SPH kernel h = 2 dp with 4 wall layers) on one thread; each test prints its
+sqrt(g h), the case's SPH kernel h = 2 dp with 4 wall layers), SPH on two threads (its flume is
+bit-identical on one and two: same positions, velocities, pressures and gauge record), MPS on one
+(its pressure solve's sums depend on the thread count); each test prints its
 measured numbers and the run's wall time.
 
 Measured (this commit, SPH-Adami): linear flume T 1.5 s, H 0.03 m: H +3.3 % of Biesel, T -0.04 %,
@@ -30,14 +32,14 @@ CIEM_RMS_TOL = 0.15   # RMS(eta_sim - eta_exp) / H_exp
 CIEM_CREST_TOL = 0.05  # s
 
 DEPTH = 0.3
-FLUME = dict(depth=DEPTH, dp=0.02, c0=17.0, alpha=0.01, threads=1, vtk=False, snapshot_dt=100.0,
+FLUME = dict(depth=DEPTH, dp=0.02, c0=17.0, alpha=0.01, threads=2, vtk=False, snapshot_dt=100.0,
              output_dt=0.01, ramp_periods=2.0)
 
 
 def _run(tmp_path, name, case="wavemaker", method="sph", **kw):
     params = {**FLUME, **kw} if case == "wavemaker" else kw
     if method == "mps":
-        params = {k: v for k, v in params.items() if k not in ("c0", "alpha")}
+        params = {k: v for k, v in params.items() if k not in ("c0", "alpha")} | {"threads": 1}
     r = pcbench.run(case, method=method, out=tmp_path / name, **params)
     m = r.manifest
     print(f"\n[{name}] {method}: {m['particles']['fluid']} fluid / {m['particles']['total']} particles, "
@@ -179,7 +181,7 @@ def _crest_times(t, eta):
 @pytest.mark.acceptance
 def test_ciemito_gauges_match_experiment_rms_within_15pct_and_crests_within_50ms(tmp_path):
     r = _run(tmp_path, "ciemito", case="wavemaker_ciemito", dp=0.0155, c0=20.0, alpha=0.01,
-             t_end=6.5, threads=1, vtk=False, snapshot_dt=100.0)
+             t_end=6.5, threads=2, vtk=False, snapshot_dt=100.0)
     exp = pd.read_csv(reference_dir() / "waves_piston_ciemito.csv", comment="#")
     ts = r.timeseries
     ok = True
