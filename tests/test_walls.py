@@ -140,6 +140,16 @@ def first_crossing(t: np.ndarray, p: np.ndarray, level: float) -> float:
 IMPACT_LEVEL = 0.25
 
 
+def _buchner_sph(tmp_path_factory, name, dp, wall, threads=1):
+    """SPH on Buchner to tstar 5.2 with the study's set-up: collision 0.8/0.2, delta-SPH 0.1,
+    alpha 0.05."""
+    r = pcbench.run("buchner", out=tmp_path_factory.mktemp(name), dp=dp, t_end=5.2 / np.sqrt(G / 0.6), wall=wall,
+                    collision_a=0.8, collision_b=0.2, delta=0.1, alpha=0.05,
+                    max_density_deviation=0.5, threads=threads, vtk=False, snapshot_dt=1.0)
+    assert r.ok, r.manifest["message"]
+    return r
+
+
 @pytest.fixture(scope="module")
 def buchner_p1(tmp_path_factory):
     """Buchner P1 at dp = 0.02 (Adami + collision 0.8/0.2, delta-SPH 0.1, alpha 0.05) in
@@ -147,10 +157,7 @@ def buchner_p1(tmp_path_factory):
     H = 0.6
     ref = load_reference("dambreak_pressure_buchner_2002_p1").data
     t_exp = first_crossing(ref["tstar"].to_numpy(), ref["pstar"].to_numpy(), IMPACT_LEVEL)
-    r = pcbench.run("buchner", out=tmp_path_factory.mktemp("bu"), dp=0.02, t_end=5.2 / np.sqrt(G / H), wall="adami",
-                    collision_a=0.8, collision_b=0.2, delta=0.1, alpha=0.05,
-                    max_density_deviation=0.5, threads=1, vtk=False, snapshot_dt=1.0)
-    assert r.ok, r.manifest["message"]
+    r = _buchner_sph(tmp_path_factory, "bu", 0.02, "adami")
     ts = r.timeseries
     tstar = ts["t"].to_numpy() * np.sqrt(G / H)
     pstar = ts["P1"].to_numpy() / (RHO * G * H)
@@ -231,11 +238,7 @@ def buchner_mps(tmp_path_factory):
 @pytest.fixture(scope="module")
 def buchner_adami_fine(tmp_path_factory):
     """SPH-Adami as buchner_p1, at the MPS fixture's dp = 0.01 (2 threads)."""
-    r = pcbench.run("buchner", out=tmp_path_factory.mktemp("bu-fine"), dp=0.01, t_end=5.2 / np.sqrt(G / 0.6),
-                    wall="adami", collision_a=0.8, collision_b=0.2, delta=0.1, alpha=0.05,
-                    max_density_deviation=0.5, threads=2, vtk=False, snapshot_dt=1.0)
-    assert r.ok, r.manifest["message"]
-    return r
+    return _buchner_sph(tmp_path_factory, "bu-fine", 0.01, "adami", threads=2)
 
 
 def _print_runup(name, m):
@@ -258,11 +261,7 @@ def test_buchner_sph_adami_wall_load_matches_control_volume_balance_within_10pct
 @pytest.fixture(scope="module")
 def buchner_dbc(tmp_path_factory):
     """SPH-DBC on Buchner at dp = 0.02 to tstar 5.2, otherwise as buchner_p1."""
-    r = pcbench.run("buchner", out=tmp_path_factory.mktemp("bu-dbc"), dp=0.02, t_end=5.2 / np.sqrt(G / 0.6),
-                    wall="dbc", collision_a=0.8, collision_b=0.2, delta=0.1, alpha=0.05,
-                    max_density_deviation=0.5, threads=1, vtk=False, snapshot_dt=1.0)
-    assert r.ok, r.manifest["message"]
-    return r
+    return _buchner_sph(tmp_path_factory, "bu-dbc", 0.02, "dbc")
 
 
 @pytest.mark.acceptance

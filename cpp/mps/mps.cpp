@@ -421,25 +421,21 @@ std::pair<std::vector<double>, std::vector<double>> gradient_t(const std::vector
                                                                bool corrected) {
   const W wf(re);
   const LatticeConstants c = lattice_constants(wf, dp);
-  std::vector<double> gx(x.size(), 0.0), gy(x.size(), 0.0);
+  const std::size_t n = x.size();
+  std::vector<double> gx(n, 0.0), gy(n, 0.0), mxx(n, 0.0), mxy(n, 0.0), myy(n, 0.0);
   for_pairs(x, y, wf, [&](std::size_t i, std::size_t j, double dx, double dy, double w) {
-    const double f = (phi[j] - phi[i]) * w / (dx * dx + dy * dy);  // eq 8
+    const double e = w / (dx * dx + dy * dy), f = (phi[j] - phi[i]) * e;  // eq 8
     gx[i] += f * dx;
     gy[i] += f * dy;
+    mxx[i] += e * dx * dx; mxy[i] += e * dx * dy; myy[i] += e * dy * dy;  // moment matrix
   });
-  for (std::size_t i = 0; i < x.size(); ++i) { gx[i] *= kDim / c.n0; gy[i] *= kDim / c.n0; }
-  if (corrected) {
-    std::vector<double> mxx(x.size(), 0.0), mxy(x.size(), 0.0), myy(x.size(), 0.0);
-    for_pairs(x, y, wf, [&](std::size_t i, std::size_t, double dx, double dy, double w) {
-      const double f = w / (dx * dx + dy * dy);
-      mxx[i] += f * dx * dx; mxy[i] += f * dx * dy; myy[i] += f * dy * dy;
-    });
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const double k = kDim / c.n0;
-      const auto cm = corrective_matrix(k * mxx[i], k * mxy[i], k * myy[i]);
-      const double ax = cm[0] * gx[i] + cm[1] * gy[i], ay = cm[1] * gx[i] + cm[2] * gy[i];
-      gx[i] = ax; gy[i] = ay;
-    }
+  const double k = kDim / c.n0;
+  for (std::size_t i = 0; i < n; ++i) {
+    gx[i] *= k; gy[i] *= k;
+    if (!corrected) continue;
+    const auto cm = corrective_matrix(k * mxx[i], k * mxy[i], k * myy[i]);
+    const double ax = cm[0] * gx[i] + cm[1] * gy[i], ay = cm[1] * gx[i] + cm[2] * gy[i];
+    gx[i] = ax; gy[i] = ay;
   }
   return {gx, gy};
 }
