@@ -118,6 +118,36 @@ def test_still_water_settles_to_hydrostatic_pressure():
 
 
 @pytest.mark.acceptance
+def test_surface_extrapolation_gives_surface_particles_the_hydrostatic_pressure_of_half_a_spacing(tmp_path):
+    # still tank, 20 columns x 10 rows at dp 0.025: the top particle of each column sits dp/2
+    # below the free surface, where still water has P = rho g dp/2 (122.6 Pa; the default
+    # Dirichlet condition puts 0 there). The extrapolation takes the previous field's gradient,
+    # which in the first ~3 s is noise: measured, the top row's mean pressure is 4-21 Pa over
+    # each of the first 4 s, then 109-120 Pa. Checked as the mean of 10 snapshots over [5, 6] s
+    # (tolerance 20 %).
+    dp = 0.025
+    r = pcbench.run("hydrostatic", method="mps", out=tmp_path / "still", dp=dp, tank_length=0.5, depth=0.25,
+                    tank_height=0.3, t_end=6.0, vtk=False, threads=THREADS, snapshot_dt=0.1,
+                    surface_extrapolation=True)
+    assert r.ok, r.manifest["message"]
+    p_top = []
+    for f in sorted((r.out / "snapshots").glob("*.npz")):
+        s = np.load(f)
+        if float(s["t"]) <= 5.0 + 1e-9:
+            continue
+        fluid = s["kind"] == 0
+        x, y, p = s["x"][fluid], s["y"][fluid], s["p"][fluid]
+        column = np.floor(x / dp).astype(int)
+        top = [np.flatnonzero(column == c)[np.argmax(y[column == c])] for c in np.unique(column)]
+        p_top.append(float(p[top].mean()))
+    expected = 1000.0 * 9.81 * dp / 2
+    print(f"top-row pressure over (5, 6] s: {np.mean(p_top):.1f} Pa in {len(p_top)} snapshots "
+          f"(rho g dp/2 = {expected:.1f})")
+    assert len(p_top) == 10
+    assert abs(np.mean(p_top) / expected - 1.0) < 0.20
+
+
+@pytest.mark.acceptance
 def test_dambreak_front_follows_martin_moyce_and_every_pressure_solve_converges():
     r = pcbench.run("dambreak", method="mps", dp=0.00375, t_end=0.3, vtk=False, threads=THREADS)
     assert r.ok, r.manifest["message"]

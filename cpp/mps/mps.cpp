@@ -149,6 +149,42 @@ void MPSBase::explicit_step(double dt) {
   }
 }
 
+// Dirichlet pressure of the free-surface particles. Default P = 0 (thesis 2.7.2). With
+// surface_extrapolation: the surface lies dp/2 beyond the particle's centre along its outward
+// normal n (minus the number-density gradient direction), and the pressure there is 0, so
+// P_s = max(0, -n . grad P) dp/2, with grad P the corrected gradient (Khayyer & Gotoh 2011) of the
+// previous step's field (the particle's own previous P_s included) over its non-dummy neighbours.
+// Where those neighbours do not span both directions (det M <= 1/4) P_s stays 0. Fluid only: a
+// wall particle above the water line keeps 0.
+void MPSBase::surface_pressure() {
+  const std::size_t n = s_.size();
+  p_surface_.assign(n, 0.0);
+  if (!p_.surface_extrapolation) return;
+  const double c_moment = kDim / lat_n_.n0, half_dp = 0.5 * p_.dp;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!surface_[i] || s_.kind[i] != FLUID) continue;
+    const double xi = s_.x[i], yi = s_.y[i], pi = s_.p[i];
+    double mxx = 0, mxy = 0, myy = 0, gx = 0, gy = 0, nx = 0, ny = 0;
+    for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
+      const std::size_t j = nb_.n_j[k];
+      const double ex = nb_.n_ex[k], ey = nb_.n_ey[k];
+      nx -= ex; ny -= ey;  // outward: away from the neighbours (dummies count as material)
+      if (s_.kind[j] == DUMMY) continue;
+      const double dx = s_.x[j] - xi, dy = s_.y[j] - yi;
+      mxx += ex * dx; mxy += ex * dy; myy += ey * dy;
+      gx += (s_.p[j] - pi) * ex;
+      gy += (s_.p[j] - pi) * ey;
+    }
+    mxx *= c_moment; mxy *= c_moment; myy *= c_moment;
+    const double det = mxx * myy - mxy * mxy, nn = std::hypot(nx, ny);
+    if (!(det > 0.25) || !(nn > 0)) continue;
+    const auto cm = mps::corrective_matrix(mxx, mxy, myy);
+    const double cgx = c_moment * (cm[0] * gx + cm[1] * gy), cgy = c_moment * (cm[1] * gx + cm[2] * gy);
+    p_surface_[i] = std::max(0.0, -(nx * cgx + ny * cgy) / nn) * half_dp;
+  }
+}
+
 // PPE (eq 34, Tanaka & Masunaga 2010):
 //   lap P_i = (1 - gamma) rho0/dt div u*_i + gamma rho0/dt^2 (n0 - n_i)/n0,
 // with the eq 10 Laplacian (re_lap) and the eq 9 divergence (re_n). Unknowns: fluid and wall
@@ -157,6 +193,7 @@ void MPSBase::explicit_step(double dt) {
 // A = -lap (symmetric, positive definite when every connected set touches the surface).
 void MPSBase::assemble_ppe(double dt) {
   const std::size_t n = s_.size();
+  surface_pressure();
   unknown_.assign(n, -1);
   row_particle_.clear();
   for (std::size_t i = 0; i < n; ++i) {
@@ -196,14 +233,14 @@ void MPSBase::assemble_ppe(double dt) {
     // Laplacian row (neighbours come in ascending store order, so columns are sorted)
     int pos = row_nnz[r];
     int diag_pos = -1;
-    double diag = 0;
+    double diag = 0, dirichlet = 0;
     for (std::int64_t k = nb_.lap_start[i]; k < nb_.lap_start[i + 1]; ++k) {
       const std::size_t j = nb_.lap_j[k];
       if (s_.kind[j] == DUMMY) continue;
       const double a = c_lap * nb_.lap_w[k];
       diag += a;
       const int uj = unknown_[j];
-      if (uj < 0) continue;
+      if (uj < 0) { dirichlet += a * p_surface_[j]; continue; }
       if (diag_pos < 0 && uj > r) { diag_pos = pos++; }
       inner[pos] = uj;
       val[pos] = -a;
@@ -221,7 +258,7 @@ void MPSBase::assemble_ppe(double dt) {
     }
     div *= c_div;
     const double rhs = (1.0 - g) * rho0 / dt * div + g * rho0 / (dt * dt) * (n0 - n_[i]) / n0;
-    b_[r] = -rhs;
+    b_[r] = -rhs + dirichlet;
     x0_[r] = s_.p[i];  // warm start
   }
 }
@@ -265,7 +302,7 @@ void MPSBase::solve_ppe() {
   const std::size_t n = s_.size();
   const double p_floor = p_.clip_negative_pressure ? 0.0 : -std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) s_.p[i] = unknown_[i] >= 0 ? std::max(x_[unknown_[i]], p_floor) : 0.0;
+  for (std::size_t i = 0; i < n; ++i) s_.p[i] = unknown_[i] >= 0 ? std::max(x_[unknown_[i]], p_floor) : p_surface_[i];
 }
 
 // u = u* - dt/rho0 grad P (eq 8 with re_n and P_min_i, the minimum over i and its fluid/wall
@@ -356,7 +393,7 @@ std::size_t MPSBase::method_heap_bytes() const {
   };
   std::size_t b = nb_bytes(nb_);
   for (const auto& l : nb_local_) b += nb_bytes(l);
-  for (const auto* v : {&n_, &p_by_id_, &ustar_x_, &ustar_y_, &x0_, &pmin_, &cxx_, &cxy_, &cyy_}) b += v->capacity() * sizeof(double);  // p_by_id_: the base's sort scratch
+  for (const auto* v : {&n_, &p_by_id_, &ustar_x_, &ustar_y_, &x0_, &p_surface_, &pmin_, &cxx_, &cxy_, &cyy_}) b += v->capacity() * sizeof(double);  // p_by_id_: the base's sort scratch
   b += (count_n_.capacity() + unknown_.capacity() + row_particle_.capacity() + row_nnz_.capacity()) * sizeof(std::int32_t);
   b += surface_.capacity();
   b += static_cast<std::size_t>(A_.nonZeros()) * (sizeof(double) + sizeof(int)) +

@@ -38,6 +38,10 @@ struct MPSParams {
   /// Set negative solved pressures to 0 before the velocity correction (Koshizuka & Oka 1996): the
   /// pressure then only pushes, never pulls particles into clusters.
   bool clip_negative_pressure = true;
+  /// Free-surface particles carry the pressure of their depth instead of P = 0: the free surface
+  /// lies dp/2 beyond a surface particle's centre, so P_s = max(0, -n . grad P) dp/2, with n the
+  /// outward normal and grad P the corrected gradient of the previous step's pressure field.
+  bool surface_extrapolation = false;
   double cfl = 0.2;                ///< dt <= cfl dp / v_max
   double dt_max = 1e-3;
   double collision_a = 0.97;       ///< fluid-fluid collision range a dp (eq 35); 0 = off

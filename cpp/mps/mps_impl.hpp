@@ -135,11 +135,13 @@ class MPSBase : public Solver {
   void number_density_and_surface();
   double time_step(double t_target) const;
   void explicit_step(double dt);   // eq 27 with the eq 10 Laplacian -> u*
+  void surface_pressure();          // Dirichlet value of the free-surface particles
   void assemble_ppe(double dt);    // eq 34 source, eq 10 matrix
   void solve_ppe();
   void pressure_update(double dt); // eq 8 with P_min, then x += u dt
 
   std::vector<double> n_, ustar_x_, ustar_y_, x0_;
+  std::vector<double> p_surface_;         // Dirichlet pressure of each free-surface particle (0 elsewhere)
   std::vector<double> pmin_;              // P_min of each particle over its non-dummy neighbours
   std::vector<double> cxx_, cxy_, cyy_;   // corrective matrix of the gradient (gradient_correction)
   std::vector<std::int32_t> count_n_;     // N_i: neighbours within re_n

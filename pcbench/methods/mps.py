@@ -48,6 +48,9 @@ PARAMS = ParamSet([
           "where the free surface or the dummy layers cut the support", kind=bool, cpp=True),
     Param("clip_negative_pressure", True, "-", "set negative solved pressures to 0 (Koshizuka & Oka "
           "1996): the pressure only pushes particles apart", kind=bool, cpp=True),
+    Param("surface_extrapolation", False, "-", "free-surface particles carry the pressure of their "
+          "depth, max(0, -n . grad P) dp/2 (the surface lies dp/2 beyond their centre, along the "
+          "outward normal n), instead of P = 0 at their centre", kind=bool, cpp=True),
     Param("cfl", 0.2, "-", "Courant number: dt <= cfl dp / v_max", low=0.0, high=1.0, low_open=True, cpp=True),
     Param("dt_max", 1e-3, "s", "largest time step", low=0.0, low_open=True, high=1.0, cpp=True),
     Param("collision_a", 0.97, "dp", "collision range a dp (eq 35; Lee et al. via the thesis: 0.97); "
