@@ -207,6 +207,21 @@ def test_zero_up_crossing_narrow_band_sea_follows_rayleigh_heights():
     assert _rel(s.T_mean, np.sqrt(m0 / m2)) < 0.02
 
 
+def test_spectral_height_is_4_sqrt_m0_of_a_random_sea_and_sqrt2_H_of_a_regular_wave_within_1pct():
+    # the narrow-band sea's m0 is exact for its periodic record; a regular wave of height H on a
+    # still level of 0.3 m, sampled unevenly over whole periods, has m0 = H^2 / 8
+    t, eta, m0, _ = _narrow_band_sea(seed=2)
+    assert _rel(waves.spectral_height(t, eta), 4.0 * np.sqrt(m0)) < 0.01
+    T, H = 1.5, 0.04
+    tr = np.sort(np.random.default_rng(0).uniform(0.0, 20 * T, 40000))
+    tr[0], tr[-1] = 0.0, 20 * T
+    Hm0 = waves.spectral_height(tr, 0.3 + 0.5 * H * np.sin(2 * np.pi * tr / T))
+    print(f"regular wave H {H}: H_m0 {Hm0:.5f} (sqrt 2 H = {np.sqrt(2) * H:.5f})")
+    assert _rel(Hm0, np.sqrt(2.0) * H) < 0.01
+    with pytest.raises(ValueError, match="fewer than 3 samples"):
+        waves.spectral_height(tr, tr, t_start=31.0)
+
+
 # ---------------------------------------------------------------- wavelength
 def test_wavelength_from_profile_within_1pct_with_offset_decay_and_unsorted_points():
     L, a = 2.3, 0.03

@@ -284,6 +284,17 @@ def first_harmonic_height(t, eta, T, t_start=None, t_end=None):
     return float(2.0 * np.hypot(a, b))
 
 
+def spectral_height(t, eta, t_start=None, t_end=None):
+    """Spectral significant wave height H_m0 = 4 sqrt(m0) [m], m0 the (time-weighted) variance of
+    the demeaned elevation over the window (Goda 2000, Random Seas and Design of Maritime
+    Structures, 2.4): close to H1/3 for a narrow-banded sea and sqrt(2) H for a regular wave.
+    It counts no crossings, so surface noise and the broken, irregular train behind a breaking
+    wave raise it only by their variance."""
+    t, (eta,) = _window(t, [eta], t_start, t_end)
+    dev = eta - _time_mean(t, eta)
+    return float(4.0 * np.sqrt(_time_mean(t, dev * dev)))
+
+
 def phase_lag_wavelength(t, eta1, eta2, dx, T, L_guess=None, t_start=None, t_end=None):
     """Wavelength [m] from the phase lag of the fundamental between two gauges, gauge 2 at
     dx [m] downstream of gauge 1 (wave travelling from 1 to 2).
