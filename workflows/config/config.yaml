@@ -78,16 +78,17 @@ studies:
       tf-mps-T1.5: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 1.5, wave_height: 0.02, end: damping, flume_length: 6.0, t_end: 18, probes: "G1:1.2,0.3@eta;G2:1.8,0.3@eta"}}
       tf-mps-T2.0: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 2.0, wave_height: 0.02, end: damping, flume_length: 7.0, t_end: 22, probes: "G1:1.2,0.3@eta;G2:2.0,0.3@eta"}}
       tf-mps-T3.0: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 3.0, wave_height: 0.02, end: damping, flume_length: 9.0, t_end: 30, probes: "G1:1.2,0.3@eta;G2:2.4,0.3@eta"}}
-      # runtime against error: thesis flume with a damping zone, 20 s, c0 x dp (error against the costliest)
-      rte-c0150-dp0.04: {case: wavemaker, method: sph, set: {end: damping, t_end: 20, c0: 150, dp: 0.04}}
-      rte-c0150-dp0.02: {case: wavemaker, method: sph, set: {end: damping, t_end: 20, c0: 150, dp: 0.02}}
-      rte-c0150-dp0.01: {case: wavemaker, method: sph, set: {end: damping, t_end: 20, c0: 150, dp: 0.01}}
-      rte-c060-dp0.04: {case: wavemaker, method: sph, set: {end: damping, t_end: 20, c0: 60, dp: 0.04}}
-      rte-c060-dp0.02: {case: wavemaker, method: sph, set: {end: damping, t_end: 20, c0: 60, dp: 0.02}}
-      rte-c060-dp0.01: {case: wavemaker, method: sph, set: {end: damping, t_end: 20, c0: 60, dp: 0.01}}
-      rte-c030-dp0.04: {case: wavemaker, method: sph, set: {end: damping, t_end: 20, c0: 30, dp: 0.04}}
-      rte-c030-dp0.02: {case: wavemaker, method: sph, set: {end: damping, t_end: 20, c0: 30, dp: 0.02}}
-      rte-c030-dp0.01: {case: wavemaker, method: sph, set: {end: damping, t_end: 20, c0: 30, dp: 0.01}}
+      # runtime against error: thesis flume with a damping zone, 12 s (about four waves past gauge G1 at 4 m
+      # after the ramped train arrives at 8.1 s), c0 x dp (error against the costliest)
+      rte-c0150-dp0.04: {case: wavemaker, method: sph, set: {end: damping, t_end: 12, c0: 150, dp: 0.04}}
+      rte-c0150-dp0.02: {case: wavemaker, method: sph, set: {end: damping, t_end: 12, c0: 150, dp: 0.02}}
+      rte-c0150-dp0.01: {case: wavemaker, method: sph, set: {end: damping, t_end: 12, c0: 150, dp: 0.01}}
+      rte-c060-dp0.04: {case: wavemaker, method: sph, set: {end: damping, t_end: 12, c0: 60, dp: 0.04}}
+      rte-c060-dp0.02: {case: wavemaker, method: sph, set: {end: damping, t_end: 12, c0: 60, dp: 0.02}}
+      rte-c060-dp0.01: {case: wavemaker, method: sph, set: {end: damping, t_end: 12, c0: 60, dp: 0.01}}
+      rte-c030-dp0.04: {case: wavemaker, method: sph, set: {end: damping, t_end: 12, c0: 30, dp: 0.04}}
+      rte-c030-dp0.02: {case: wavemaker, method: sph, set: {end: damping, t_end: 12, c0: 30, dp: 0.02}}
+      rte-c030-dp0.01: {case: wavemaker, method: sph, set: {end: damping, t_end: 12, c0: 30, dp: 0.01}}
       ciemito-sph: {case: wavemaker_ciemito, method: sph, set: {dp: 0.0075, t_end: 8.5}}
       ciemito-mps: {case: wavemaker_ciemito, method: mps, set: {dp: 0.0075, t_end: 8.5}}
   efficiency:
