@@ -13,25 +13,26 @@ from pcbench.report.wavemaker import _runtime_against_error
 T, DEPTH = 1.0, 1.0
 
 
-def _run(name, c0, dp, wall_s, H, status="completed"):
+def _run(name, c0, dp, steps, H, status="completed"):
     t = np.arange(0.0, 12.0, 0.01)
     eta = 0.5 * H * np.sin(2 * np.pi * t / T)
     v = {"c0": c0, "dp": dp, "period": T, "depth": DEPTH, "ramp_periods": 2.0, "piston_x": 0.0, "t_end": 12.0}
     manifest = {"parameters": v, "status": status, "message": "density error -0.202" if status != "completed" else None,
-                "wall_seconds_step_loop": wall_s, "threads": 1, "probes": [{"name": "G1", "x": 4.0, "on": "eta"}]}
+                "wall_seconds_step_loop": steps * 1e-3, "threads": 1, "steps": steps, "particles": {"total": 1000},
+                "ns_per_particle_step": 1000.0, "probes": [{"name": "G1", "x": 4.0, "on": "eta"}]}
     return SimpleNamespace(manifest=manifest, timeseries=pd.DataFrame({"t": t, "G1": eta}),
                            out=SimpleNamespace(name=name))
 
 
 def test_runtime_against_error_measures_each_run_against_the_most_resolved_one(tmp_path):
-    runs = [_run("rte-c0150-dp0.02", 150, 0.02, 3000.0, 0.20),   # the reference
-            _run("rte-c060-dp0.02", 60, 0.02, 1200.0, 0.196),    # 2 % low: within 5 %
-            _run("rte-c0150-dp0.04", 150, 0.04, 4000.0, 0.16),   # costlier under load, coarser: 20 % low
-            _run("rte-c030-dp0.04", 30, 0.04, 100.0, 0.1, status="unstable")]
+    runs = [_run("rte-c0150-dp0.02", 150, 0.02, 300000, 0.20),   # the reference
+            _run("rte-c060-dp0.02", 60, 0.02, 120000, 0.196),    # 2 % low: within 5 %
+            _run("rte-c0150-dp0.04", 150, 0.04, 40000, 0.16),    # coarser: 20 % low
+            _run("rte-c030-dp0.04", 30, 0.04, 10000, 0.1, status="unstable")]
     sec = Section("wavemaker", "w", "")
     _runtime_against_error(sec, tmp_path, runs)
     (table,) = sec.tables
-    err = {(row[0], row[1]): float(row[5]) for row in table.rows}
+    err = {(row[0], row[1]): float(row[7]) for row in table.rows}
     assert err == {("150", "0.02"): 0.0, ("60", "0.02"): 2.0, ("150", "0.04"): 20.0}
     assert any("c0 = 60 m/s, dp = 0.02 m" in n for n in sec.notes)
     assert any("c0 30, dp 0.04: unstable" in n and "density error" in n for n in sec.notes)

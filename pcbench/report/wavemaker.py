@@ -232,8 +232,10 @@ def _spectral_height(r, g) -> float | None:
 
 def _runtime_against_error(sec: Section, report: Path, runs: list) -> None:
     """Spectral wave height H_m0 at the first gauge of each (c0, dp) run against the most resolved
-    run's (smallest dp, then largest c0), over the wall seconds each took; the cheapest setting within 5 % of it is named. The
-    thesis wave breaks, and behind the break the gauges see an irregular train whose zero
+    run's (smallest dp, then largest c0), over the cost of each run in particle-steps (particles
+    times steps; wall seconds = particle-steps x ns per particle-step, free of the machine's load,
+    which changes the wall seconds of runs that shared the cores); the cheapest setting within 5 %
+    of it is named. The thesis wave breaks, and behind the break the gauges see an irregular train whose zero
     up-crossings count noise (a mean period of half the piston's at dp 0.04): H_m0 counts no
     crossings. The zero up-crossing mean height and period are listed beside it."""
     pts, unstable = [], []
@@ -246,9 +248,10 @@ def _runtime_against_error(sec: Section, report: Path, runs: list) -> None:
         hm0 = _spectral_height(r, g[0]) if g else None
         if hm0 is not None:
             st = _stats(r, g[0])
-            pts.append((r.manifest["wall_seconds_step_loop"], hm0, v["c0"], v["dp"],
+            pts.append((r.manifest["particles"]["total"] * r.manifest["steps"], hm0, v["c0"], v["dp"],
                         st.H_mean if st is not None and st.n_waves else float("nan"),
-                        st.T_mean if st is not None and st.n_waves else float("nan"), r.manifest["threads"]))
+                        st.T_mean if st is not None and st.n_waves else float("nan"), r.manifest["threads"],
+                        r.manifest["wall_seconds_step_loop"], r.manifest["ns_per_particle_step"] or float("nan")))
     if unstable:
         sec.notes.append("Runtime against error, runs that did not complete: " + "; ".join(unstable) + ".")
     if len(pts) < 2:
@@ -256,28 +259,30 @@ def _runtime_against_error(sec: Section, report: Path, runs: list) -> None:
     ref = min(pts, key=lambda p: (p[3], -p[2]))  # the most resolved: smallest dp, then largest c0
     rows, fig = [], plt.figure(figsize=(5.5, 3.8))
     ax = fig.add_subplot(111)
-    for wall, H, c0, dp, h_zc, t_zc, threads in sorted(pts):
+    for cost, H, c0, dp, h_zc, t_zc, threads, wall, ns in sorted(pts):
         err = abs(H / ref[1] - 1)
-        rows.append([f"{c0:g}", f"{dp:g}", f"{wall:.0f}", threads, f"{H:.4f}", f"{100 * err:.1f}", f"{h_zc:.4f}",
-                     f"{t_zc:.3f}"])
-        if (wall, H) != ref[:2]:
-            ax.plot(wall, max(err, 1e-4), "o", color="C0")
-            ax.annotate(f"c0 {c0:g}, dp {dp:g}", (wall, max(err, 1e-4)), fontsize=6)
+        rows.append([f"{c0:g}", f"{dp:g}", f"{cost / 1e9:.2f}", f"{wall:.0f}", threads, f"{ns:.0f}", f"{H:.4f}",
+                     f"{100 * err:.1f}", f"{h_zc:.4f}", f"{t_zc:.3f}"])
+        if (c0, dp) != ref[2:4]:
+            ax.plot(cost, max(err, 1e-4), "o", color="C0")
+            ax.annotate(f"c0 {c0:g}, dp {dp:g}", (cost, max(err, 1e-4)), fontsize=6)
     ok = [p for p in pts if abs(p[1] / ref[1] - 1) <= 0.05]
     cheapest = min(ok, key=lambda p: p[0])
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("wall seconds (step loop)")
+    ax.set_xlabel("particle-steps (particles x steps)")
     ax.set_ylabel("|H_m0 / H_m0,ref - 1| at the first gauge")
     _finish(fig, ax, sec, report, "wavemaker_runtime_error.png",
             f"Thesis flume (damping zone, {max(r.manifest['parameters']['t_end'] for r in runs):g} s, SPH): "
             f"wave-height error against the most resolved run "
-            f"(c0 {ref[2]:g}, dp {ref[3]:g}) over wall seconds, one point per (c0, dp).")
-    sec.tables.append(Table("Runtime against error (first gauge)", ["c0 [m/s]", "dp [m]", "wall s", "threads",
+            f"(c0 {ref[2]:g}, dp {ref[3]:g}) over the cost in particle-steps, one point per (c0, dp).")
+    sec.tables.append(Table("Runtime against error (first gauge)", ["c0 [m/s]", "dp [m]", "particle-steps [1e9]",
+                                                                    "wall s", "threads", "ns/particle/step",
                                                                     "H_m0 [m]", "error %", "zero-crossing H [m]",
                                                                     "zero-crossing T [s]"], rows))
     sec.notes.append(f"Cheapest setting within 5 % of the most resolved run's wave height: c0 = {cheapest[2]:g} m/s, "
-                     f"dp = {cheapest[3]:g} m ({cheapest[0]:.0f} s against {ref[0]:.0f} s).")
+                     f"dp = {cheapest[3]:g} m ({cheapest[0] / 1e9:.2f}e9 particle-steps, {cheapest[7]:.0f} s, against "
+                     f"{ref[0] / 1e9:.2f}e9, {ref[7]:.0f} s).")
 
 
 def _stroke(r) -> float:
