@@ -61,10 +61,13 @@ def test_dominant_period_of_a_noisy_periodic_trace_within_0p5pct():
 
 
 # ---------------------------------------------------------------- the thesis tank
-THESIS = dict(dp=0.015, t_end=12.0, threads=1, vtk=False, output_dt=0.004, snapshot_dt=4.0)
-MODELS = {"sph-adami": ("sph", {"wall": "adami"}),
-          "sph-dbc": ("sph", {"wall": "dbc", "collision_a": 0.0}),
-          "mps": ("mps", {})}
+# SPH on 2 threads (its results do not depend on the thread count: the final snapshot of a 0.3 s
+# run is identical on 1 and 2 threads for this tank, Faltinsen's and SPHERIC 10's); MPS on 1, as
+# its pressure solve's parallel sums round differently
+THESIS = dict(dp=0.015, t_end=12.0, vtk=False, output_dt=0.004, snapshot_dt=4.0)
+MODELS = {"sph-adami": ("sph", {"wall": "adami", "threads": 2}),
+          "sph-dbc": ("sph", {"wall": "dbc", "collision_a": 0.0, "threads": 2}),
+          "mps": ("mps", {"threads": 1})}
 
 
 @pytest.fixture(scope="module")
@@ -115,7 +118,7 @@ def test_thesis_sloshing_dbc_wall_pressure_exaggerated_against_adami_and_mps(the
 @pytest.fixture(scope="module")
 def faltinsen_run(tmp_path_factory):
     return pcbench.run("sloshing_faltinsen", out=tmp_path_factory.mktemp("faltinsen"), dp=0.02, t_end=10.0,
-                       threads=1, vtk=False, snapshot_dt=5.0)
+                       threads=2, vtk=False, snapshot_dt=5.0)
 
 
 @pytest.mark.acceptance
@@ -146,7 +149,7 @@ def test_faltinsen_elevation_rms_error_within_25pct_at_coarse_resolution(faltins
 @pytest.fixture(scope="module")
 def spheric10_run(tmp_path_factory):
     return pcbench.run("sloshing_spheric10", out=tmp_path_factory.mktemp("spheric10"), dp=0.006, t_end=7.6,
-                       threads=1, vtk=False, snapshot_dt=4.0)
+                       threads=2, vtk=False, snapshot_dt=4.0)
 
 
 @pytest.mark.acceptance

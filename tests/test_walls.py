@@ -54,7 +54,7 @@ def test_collision_study_has_the_five_table3_cases():
 
 
 # ---------------------------------------------------------------- hydrostatic tank (thesis 4.1)
-HYDRO = dict(dp=0.02, t_end=2.0, threads=1, vtk=False, snapshot_dt=1.0)
+HYDRO = dict(dp=0.02, t_end=2.0, threads=2, vtk=False, snapshot_dt=1.0)  # SPH: bit-identical to 1 thread
 
 
 @pytest.fixture(scope="module")
@@ -140,9 +140,9 @@ def first_crossing(t: np.ndarray, p: np.ndarray, level: float) -> float:
 IMPACT_LEVEL = 0.25
 
 
-def _buchner_sph(tmp_path_factory, name, dp, wall, threads=1):
+def _buchner_sph(tmp_path_factory, name, dp, wall, threads=2):
     """SPH on Buchner to tstar 5.2 with the study's set-up: collision 0.8/0.2, delta-SPH 0.1,
-    alpha 0.05."""
+    alpha 0.05 (2 threads: SPH's results do not depend on the thread count)."""
     r = pcbench.run("buchner", out=tmp_path_factory.mktemp(name), dp=dp, t_end=5.2 / np.sqrt(G / 0.6), wall=wall,
                     collision_a=0.8, collision_b=0.2, delta=0.1, alpha=0.05,
                     max_density_deviation=0.5, threads=threads, vtk=False, snapshot_dt=1.0)
@@ -238,7 +238,7 @@ def buchner_mps(tmp_path_factory):
 @pytest.fixture(scope="module")
 def buchner_adami_fine(tmp_path_factory):
     """SPH-Adami as buchner_p1, at the MPS fixture's dp = 0.01 (2 threads)."""
-    return _buchner_sph(tmp_path_factory, "bu-fine", 0.01, "adami", threads=2)
+    return _buchner_sph(tmp_path_factory, "bu-fine", 0.01, "adami")
 
 
 def _print_runup(name, m):
