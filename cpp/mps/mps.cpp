@@ -158,8 +158,11 @@ void MPSBase::explicit_step(double dt) {
 // wall particle above the water line keeps 0.
 void MPSBase::surface_pressure() {
   const std::size_t n = s_.size();
+  if (!p_.surface_extrapolation) {  // stays all zero: (re)sized only when the store's size changes
+    if (p_surface_.size() != n) p_surface_.assign(n, 0.0);
+    return;
+  }
   p_surface_.assign(n, 0.0);
-  if (!p_.surface_extrapolation) return;
   const double c_moment = kDim / lat_n_.n0, half_dp = 0.5 * p_.dp;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
