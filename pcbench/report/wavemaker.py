@@ -32,23 +32,24 @@ def _arrival(v, x: float) -> float:
     return (v.get("ramp_periods", 0.0) + 1.0) * T + max(x - v.get("piston_x", 0.0), 0.0) / waves.group_velocity(T, h)
 
 
-def _stats(r, g) -> waves.WaveStatistics | None:
+def _after_arrival(r, g, analysis, *args):
+    """analysis(t, eta, *args, t_start=...) of gauge g from the ramped train's arrival on; None
+    when the window is too short for it."""
     ts = r.timeseries
     try:
-        return waves.zero_up_crossing(ts.t.to_numpy(), ts[g["name"]].to_numpy(),
-                                      t_start=_arrival(r.manifest["parameters"], g["x"]))
+        return analysis(ts.t.to_numpy(), ts[g["name"]].to_numpy(), *args,
+                        t_start=_arrival(r.manifest["parameters"], g["x"]))
     except ValueError:
         return None
+
+
+def _stats(r, g) -> waves.WaveStatistics | None:
+    return _after_arrival(r, g, waves.zero_up_crossing)
 
 
 def _first_harmonic(r, g) -> float | None:
     """First-harmonic height at the piston period over the same window as _stats."""
-    ts = r.timeseries
-    try:
-        return waves.first_harmonic_height(ts.t.to_numpy(), ts[g["name"]].to_numpy(), r.manifest["parameters"]["period"],
-                                           t_start=_arrival(r.manifest["parameters"], g["x"]))
-    except ValueError:
-        return None
+    return _after_arrival(r, g, waves.first_harmonic_height, r.manifest["parameters"]["period"])
 
 
 def _name(r) -> str:
@@ -222,12 +223,7 @@ def wavemaker(results: Path, report: Path) -> Section | None:
 
 def _spectral_height(r, g) -> float | None:
     """H_m0 = 4 sqrt(m0) over the same window as _stats."""
-    ts = r.timeseries
-    try:
-        return waves.spectral_height(ts.t.to_numpy(), ts[g["name"]].to_numpy(),
-                                     t_start=_arrival(r.manifest["parameters"], g["x"]))
-    except ValueError:
-        return None
+    return _after_arrival(r, g, waves.spectral_height)
 
 
 def _runtime_against_error(sec: Section, report: Path, runs: list) -> None:
