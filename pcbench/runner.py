@@ -234,7 +234,7 @@ class _Session:
         for g, group in enumerate(self.geom.wall_groups):  # the collision model's share of the wall load
             jx, jy = solver.collision_impulse(g)
             row[f"collision_impulse_x_{group.name}"], row[f"collision_impulse_y_{group.name}"] = jx, jy
-        row["particles_out"] = solver.particles_out  # fluid removed after leaving the domain (cumulative)
+        row["particles_out"] = solver.particles_out  # fluid removed: left the domain or the density bounds (cumulative)
         forces = None
         if solver.has_wall_pair_forces:  # the load of each wall group through the pair terms (SPH)
             forces = tuple(np.asarray(a) for a in solver.wall_pair_forces())
@@ -340,7 +340,10 @@ class _Session:
 
     def particles_out(self) -> dict:
         n = self.solver.particles_out
-        return {"particles_out": n, "particles_out_fraction": n / max(self.solver.num_fluid_created, 1)}
+        rho = self.solver.removed_particles()["rho"] if n else np.empty(0)
+        by_density = int(np.count_nonzero(np.abs(rho / self.v["rho0"] - 1.0) > self.v["max_density_deviation"]))
+        return {"particles_out": n, "particles_out_fraction": n / max(self.solver.num_fluid_created, 1),
+                "particles_out_by_density": by_density}
 
     def _unstable_message(self, st) -> str:
         v = self.v
@@ -348,7 +351,7 @@ class _Session:
         what = {"nan": "a non-finite value (NaN/inf)",
                 "domain": "a particle left the domain",
                 "parts_out": f"{n_out} fluid particle{'s' * (n_out != 1)} ({100 * st.value:.3g} % of {n_fluid}) "
-                             f"left the domain, above parts_out_max = {100 * v['parts_out_max']:g} %; the last",
+                             f"left the domain or the density bounds, above parts_out_max = {100 * v['parts_out_max']:g} %; the last",
                 "density": f"density error {st.value:+.3g} beyond ±{v['max_density_deviation']:g}",
                 "ppe": f"the pressure Poisson solve did not converge (relative residual "
                        f"{st.value:.3g} > ppe_tol = {v.get('ppe_tol', float('nan')):g}; "

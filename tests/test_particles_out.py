@@ -1,5 +1,5 @@
-"""Particles-out policy: a fluid particle that leaves the domain stops the run by default; with
-parts_out_max > 0 it is removed, counted per row and in the manifest, kept in the snapshots with
+"""Particles-out policy: a fluid particle that leaves the domain (or the density bounds) stops the
+run by default; with parts_out_max > 0 it is removed, counted per row and in the manifest, kept in the snapshots with
 kind 3 where it left, and the run stops only when the removed share passes the budget.
 
 The case: a dam break whose column is as high as the tank (0.2 m x 0.6 m in a tank 0.3 m long and
@@ -109,6 +109,37 @@ def test_resume_after_removals_is_bit_for_bit_the_uninterrupted_run(tmp_path, re
     a, b = list(removed.snapshots())[-1], list(again.snapshots())[-1]
     for key in ("x", "y", "vx", "vy", "rho", "p", "kind"):
         assert np.array_equal(a[key], b[key]), key
+
+
+# a bound of 1 % on the density error: the run-up's impact on the right wall (t = 0.13 s)
+# compresses some fluid beyond it, so the policy now removes particles that never left the domain
+DENSE_BOUND = 0.01
+
+
+def test_particles_beyond_the_density_bound_are_removed_and_counted_apart(tmp_path):
+    stop = pcbench.run("dambreak", out=tmp_path / "stop", max_density_deviation=DENSE_BOUND, **OVERTOP)
+    assert stop.manifest["status"] == "unstable"
+    assert parse_instability(stop.manifest["message"])["detector"] == "density"
+    r = pcbench.run("dambreak", out=tmp_path / "remove", max_density_deviation=DENSE_BOUND,
+                    parts_out_max=0.2, **OVERTOP)
+    m = r.manifest
+    print(f"\ndensity bound {DENSE_BOUND}: default {stop.manifest['message']}\npolicy: {m['status']}, "
+          f"{m['particles_out']} removed, {m['particles_out_by_density']} of them by density")
+    assert m["status"] == "completed" and m["particles_out_by_density"] > 0
+    # each removed particle left the domain or carried a density beyond the bound when it went
+    case, _, values = runner.resolve("dambreak", **OVERTOP)
+    domain = case.build(values).domain
+    last = list(r.snapshots())[-1]
+    out = last["kind"] == _core.KIND_OUT
+    beyond = np.abs(last["rho"][out] / values["rho0"] - 1.0) > DENSE_BOUND
+    assert int(out.sum()) == m["particles_out"]
+    assert np.all(beyond | _outside(last["x"][out], last["y"][out], domain))
+    assert int(beyond.sum()) == m["particles_out_by_density"]
+    # until the default run stopped, the two runs are the same run
+    t_stop = parse_instability(stop.manifest["message"])["t"]
+    before = r.timeseries["t"] < t_stop
+    np.testing.assert_array_equal(r.timeseries["kinetic_energy"][before].to_numpy(),
+                                  stop.timeseries["kinetic_energy"][before].to_numpy())
 
 
 @pytest.mark.parametrize("value", [-0.1, 0.6])

@@ -159,7 +159,7 @@ void register_core(py::module_& m) {
            "(0 = stop at the first).")
       .def_property_readonly("parts_out_max", &Solver::parts_out_max)
       .def_property_readonly("particles_out", [](const Solver& s) { return s.removed_particles().size(); },
-                             "Fluid particles removed so far after leaving the domain.")
+                             "Fluid particles removed so far after leaving the domain or the density bounds.")
       .def_property_readonly("num_created", &Solver::num_created, "Particles the case created.")
       .def_property_readonly("num_fluid_created", &Solver::num_fluid_created)
       .def("removed_particles", [](const Solver& s) {
@@ -170,9 +170,11 @@ void register_core(py::module_& m) {
             d["y"] = py::array_t<double>(r.y.size(), r.y.data());
             d["vx"] = py::array_t<double>(r.vx.size(), r.vx.data());
             d["vy"] = py::array_t<double>(r.vy.size(), r.vy.data());
+            d["rho"] = py::array_t<double>(r.rho.size(), r.rho.data());
             d["t"] = py::array_t<double>(r.t.size(), r.t.data());
             return d;
-          }, "Removed fluid particles: id and position, velocity and time when they left the domain.")
+          }, "Removed fluid particles: id and position, velocity, density and time when they left the "
+             "domain or the density bounds.")
       .def("advance", &Solver::advance, py::arg("t_target"), py::arg("max_steps"),
            py::call_guard<py::gil_scoped_release>())
       .def("interpolate_pressure", &Solver::interpolate_pressure)

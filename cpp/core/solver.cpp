@@ -49,7 +49,7 @@ AdvanceResult Solver::advance(double t_target, std::int64_t max_steps) {
       ScopedPhase ph(timers_, "check");
       std::int64_t n_left = 0;
       st = check_state(rho0_, max_density_deviation_, n_left);
-      if (st.ok && n_left > 0) st = remove_left_particles();
+      if (st.ok && n_left > 0) st = remove_left_particles(rho0_, max_density_deviation_);
     }
     if (!st.ok) { res.status = st; break; }
   }
@@ -132,8 +132,8 @@ StepStatus Solver::check_state(double rho0, double max_dev, std::int64_t& n_left
     const bool finite = std::isfinite(s_.x[i]) && std::isfinite(s_.y[i]) && std::isfinite(s_.vx[i]) &&
                         std::isfinite(s_.vy[i]) && std::isfinite(s_.rho[i]);
     const bool inside = domain_.contains(s_.x[i], s_.y[i]);
-    if (finite && !inside && may_remove && s_.kind[i] == FLUID) { ++left; continue; }
     const bool dens = s_.kind[i] != FLUID || std::fabs(s_.rho[i] / rho0 - 1.0) <= max_dev;
+    if (finite && !(inside && dens) && may_remove && s_.kind[i] == FLUID) { ++left; continue; }
     if (!(finite && inside && dens)) bad = std::max<std::int64_t>(bad, static_cast<std::int64_t>(i));
   }
   n_left = left;
@@ -151,12 +151,13 @@ StepStatus Solver::check_state(double rho0, double max_dev, std::int64_t& n_left
   return st;
 }
 
-StepStatus Solver::remove_left_particles() {
+StepStatus Solver::remove_left_particles(double rho0, double max_dev) {
   const std::size_t n = s_.size();
   std::vector<std::uint8_t> keep(n, 1);
   std::size_t last = n;
   for (std::size_t i = 0; i < n; ++i) {
-    if (s_.kind[i] != FLUID || domain_.contains(s_.x[i], s_.y[i])) continue;
+    if (s_.kind[i] != FLUID) continue;
+    if (domain_.contains(s_.x[i], s_.y[i]) && std::fabs(s_.rho[i] / rho0 - 1.0) <= max_dev) continue;
     keep[i] = 0;
     last = i;
     out_.id.push_back(s_.id[i]);

@@ -38,7 +38,8 @@ struct StepStatus {
   std::int64_t step = 0;
 };
 
-/// Fluid particles removed from the store after leaving the domain (parts_out_max > 0), with
+/// Fluid particles removed from the store after leaving the domain or the density bounds
+/// (parts_out_max > 0), with
 /// their state when they left. Ids are never reused; the store keeps only the others.
 struct RemovedParticles {
   std::vector<std::int64_t> id;
@@ -73,9 +74,11 @@ class Solver {
   AdvanceResult advance(double t_target, std::int64_t max_steps);
 
   /// Particles-out policy: a fluid particle found outside the domain box (a jet over a wall, a
-  /// splash through the open top) is removed and recorded, and the run stops ("parts_out") only
-  /// when the removed share of the initial fluid exceeds `fraction`. 0 (the default) stops at the
-  /// first particle that leaves ("domain"). Wall particles outside the domain always stop it.
+  /// splash through the open top) or with its density outside [1 - dev, 1 + dev] rho0 (a splash
+  /// particle rarefied by a wall it leaves; DualSPHysics' RhopOut limits do the same) is removed
+  /// and recorded, and the run stops ("parts_out") only when the removed share of the initial
+  /// fluid exceeds `fraction`. 0 (the default) stops at the first such particle ("domain",
+  /// "density"). Wall particles outside the domain always stop it.
   void set_parts_out_max(double fraction) {
     if (!(fraction >= 0.0 && fraction < 1.0))
       throw std::invalid_argument("parts_out_max must lie in [0, 1)");
@@ -199,12 +202,12 @@ class Solver {
   /// (pressure is not a persistent array: MPS warm-starts its solve from it).
   void sort_keeping_pressure();
   /// NaN, density out of [1-dev, 1+dev] rho0 for fluid, or a particle outside the domain box.
-  /// With parts_out_max > 0 a (finite) fluid particle outside the box is no failure: it is
-  /// counted in `n_left` for remove_left_particles.
+  /// With parts_out_max > 0 a (finite) fluid particle outside the box or the density bounds is no
+  /// failure: it is counted in `n_left` for remove_left_particles.
   StepStatus check_state(double rho0, double max_dev, std::int64_t& n_left) const;
-  /// Remove the fluid particles outside the domain from the store (recorded in out_), then stop
-  /// ("parts_out") if the removed share of the fluid passed parts_out_max.
-  StepStatus remove_left_particles();
+  /// Remove the fluid particles outside the domain or the density bounds from the store (recorded
+  /// in out_), then stop ("parts_out") if the removed share of the fluid passed parts_out_max.
+  StepStatus remove_left_particles(double rho0, double max_dev);
 
   ParticleStore s_;
   std::vector<WallGroup> groups_;

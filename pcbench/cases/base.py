@@ -30,9 +30,11 @@ COMMON = [
           "particles either side of the point)", low=0.0),
     Param("parts_out_max", 0.0, "-",
           "particles out: a fluid particle that leaves the domain (a jet over a wall, a splash out of "
-          "the open top) is removed, counted (particles_out in each row and the manifest) and kept in "
-          "the snapshots with kind 3 at the place it left; the run stops only when more than this "
-          "share of the fluid has left. 0 = stop at the first particle that leaves", low=0.0, high=0.5),
+          "the open top) or the density bounds of max_density_deviation (a splash particle rarefied "
+          "by the wall it leaves, as DualSPHysics' RhopOut) is removed, counted (particles_out in each "
+          "row and the manifest; particles_out_by_density in the manifest) and kept in the snapshots "
+          "with kind 3 at the place it left; the run stops only when more than this share of the "
+          "fluid has gone. 0 = stop at the first such particle", low=0.0, high=0.5),
     Param("max_density_deviation", 0.2, "-",
           "stop as unstable when a fluid particle's |rho/rho0 - 1| exceeds this", low=0.0,
           low_open=True, high=10.0),
