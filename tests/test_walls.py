@@ -138,18 +138,22 @@ def first_crossing(t: np.ndarray, p: np.ndarray, level: float) -> float:
 
 # The experiment's pre-impact rows are noise up to pstar 0.163: first impact = pstar > 0.25
 IMPACT_LEVEL = 0.25
+# SPH: share of the fluid that may be removed as out of the density bounds (a jet's tip)
+PARTS_OUT_MAX = 0.005
 
 
-def _buchner_sph(tmp_path_factory, name, dp, wall, threads=2, skip_unstable=False):
+def _buchner_sph(tmp_path_factory, name, dp, wall, threads=2):
     """SPH on Buchner to tstar 5.2 with the study's set-up: collision 0.8/0.2, delta-SPH 0.1,
-    alpha 0.05 (2 threads: SPH's results do not depend on the thread count). A run that did not
-    complete fails, or with skip_unstable skips the tests that need it, giving its message."""
+    alpha 0.05 (2 threads: SPH's results do not depend on the thread count). Jet particles
+    rarefied along the wall (density error below -0.5) are removed, up to PARTS_OUT_MAX of the
+    fluid: at dp 0.01 the Adami run removed 7 of 7200 and stopped at t = 0.82 s without it."""
     r = pcbench.run("buchner", out=tmp_path_factory.mktemp(name), dp=dp, t_end=5.2 / np.sqrt(G / 0.6), wall=wall,
-                    collision_a=0.8, collision_b=0.2, delta=0.1, alpha=0.05,
-                    max_density_deviation=0.5, threads=threads, vtk=False, snapshot_dt=1.0)
-    if skip_unstable and not r.ok:
-        pytest.skip(f"SPH-{wall} reference at dp {dp:g} did not complete: {r.manifest['message']}")
-    assert r.ok, r.manifest["message"]
+                    collision_a=0.8, collision_b=0.2, delta=0.1, alpha=0.05, max_density_deviation=0.5,
+                    parts_out_max=PARTS_OUT_MAX, threads=threads, vtk=False, snapshot_dt=1.0)
+    m = r.manifest
+    print(f"\nSPH-{wall} dp {dp:g}: {m['status']}, {m['particles_out']} of {m['particles']['fluid']} fluid "
+          f"particles removed ({m['particles_out_by_density']} by density)")
+    assert r.ok, m["message"]
     return r
 
 
@@ -240,14 +244,12 @@ def buchner_mps(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def buchner_adami_fine(tmp_path_factory):
-    """SPH-Adami as buchner_p1, at the MPS fixture's dp = 0.01 (2 threads). On some machines (the
-    rounding of their -march=native build) this run goes unstable in the thin run-up jet along
-    the wall: measured, density -0.505 at (3.20, 0.20) at t = 0.82 s; with the check widened to
-    0.7 / 0.95 it stopped at 1.01 / 1.05 s, the last with a density below zero at (3.20, 0.64).
-    On another machine it completed. Without a completed reference the comparison that needs it
-    is skipped with that message; the instability is a known defect of the Adami wall in thin
-    jets, not a pass."""
-    return _buchner_sph(tmp_path_factory, "bu-fine", 0.01, "adami", skip_unstable=True)
+    """SPH-Adami as buchner_p1, at the MPS fixture's dp = 0.01 (2 threads). Without the removal
+    of rarefied particles this run stopped, on some machines (the rounding of their -march=native
+    build), in the thin run-up jet along the wall: density -0.505 at (3.20, 0.20) at t = 0.82 s;
+    widening the check to 0.7 / 0.95 only moved the stop to 1.01 / 1.05 s. Removed instead:
+    7 particles (0.1 % of the fluid), load / balance 1.011."""
+    return _buchner_sph(tmp_path_factory, "bu-fine", 0.01, "adami")
 
 
 def _print_runup(name, m):
