@@ -34,13 +34,23 @@ pybind11_add_module(_core
 target_include_directories(_core PRIVATE cpp)
 target_link_libraries(_core PRIVATE OpenMP::OpenMP_CXX Eigen3::Eigen)
 target_compile_options(_core PRIVATE -O3 -fno-math-errno -Wall -Wextra)
-# pcbench is built from source on the machine that runs it: tune for it (AVX2/AVX-512 in the
-# vectorised pair loops). -DPCBENCH_NATIVE=OFF gives a portable SSE4.2 baseline for wheels.
-option(PCBENCH_NATIVE "compile for the build machine's CPU (-march=native)" ON)
+# Instruction set: one fixed level for every machine that has it, so that a run gives the same
+# numbers (bit for bit) on any of them. -march=native let each CPU pick its vector width and with
+# it the summation order of the vectorised pair loops: chaotic runs (a splash, a sponge's pore
+# flow) then differed from machine to machine. x86-64: level v3 (AVX2, FMA) where the build
+# machine has it, else v2 (SSE4.2). -DPCBENCH_NATIVE=ON tunes for the build machine instead.
+option(PCBENCH_NATIVE "compile for the build machine's CPU (-march=native): fastest, but results may differ between CPUs" OFF)
 if(PCBENCH_NATIVE)
   target_compile_options(_core PRIVATE -march=native)
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_compile_options(_core PRIVATE -march=x86-64-v2)
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main() { __builtin_cpu_init(); return !(__builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\")); }"
+                        PCBENCH_CPU_HAS_V3)
+  if(PCBENCH_CPU_HAS_V3)
+    target_compile_options(_core PRIVATE -march=x86-64-v3 -mtune=generic)
+  else()
+    target_compile_options(_core PRIVATE -march=x86-64-v2 -mtune=generic)
+  endif()
 endif()
 target_compile_options(_core PRIVATE -fopenmp-simd)
 # benchmark-only build: per-step option branches (collision model, Shepard) removed, to show that
