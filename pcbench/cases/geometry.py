@@ -86,9 +86,22 @@ def flat_bed(walls: WallSet, group: int, x0: float, x1: float, dp: float, layers
         walls.add(xs, np.full(xs.shape, -(k + 0.5) * dp), WALL if k == 0 else DUMMY, group)
 
 
-def sparse_sites(x0: float, y0: float, nx: int, ny: int, dp: float, every: int):
-    """Mask over the cell-centred lattice_block(x0, y0, nx, ny, dp) picking every `every`-th site in
-    x and in y: a porous block of fixed particles on a lattice `every` dp apart, its sites being
-    fluid-lattice sites (porosity 1 - 1 / every^2 by the particles' dp^2 cells)."""
+def sparse_sites(nx: int, ny: int, spacings) -> np.ndarray:
+    """Mask (ny, nx) over the cell-centred lattice_block(x0, y0, nx, ny, dp) of a porous block of
+    fixed particles: the block is cut along x into len(spacings) segments of equal length, and
+    segment k takes every spacings[k]-th site in x (from its own first column) and in y, a lattice
+    spacings[k] dp apart on fluid-lattice sites (porosity 1 - 1 / spacing^2 by the dp^2 cells)."""
     ix, iy = np.meshgrid(np.arange(nx), np.arange(ny), indexing="xy")
-    return ((ix.ravel() % every) == 0) & ((iy.ravel() % every) == 0)
+    mask = np.zeros((ny, nx), bool)
+    edges = np.linspace(0, nx, len(spacings) + 1).round().astype(int)
+    for m, a, b in zip(spacings, edges[:-1], edges[1:]):
+        seg = (ix >= a) & (ix < b)
+        mask |= seg & ((ix - a) % m == 0) & (iy % m == 0)
+    return mask
+
+
+def graded_spacings(first: int, last: int) -> list[int]:
+    """Lattice spacings of a graded block, one per segment, stepping by one from `first` at the
+    entrance to `last` at the far end (a single segment when they are equal)."""
+    step = -1 if last < first else 1
+    return list(range(first, last + step, step))

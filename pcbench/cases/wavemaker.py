@@ -19,9 +19,14 @@ sponge or a numerical damping zone; elevation gauges along the flume.
   height above the water, and with the h = 2 dp kernel that pulled the surface into it until the
   density check stopped the run (t = 1.7 s on the flume below).
   The spacing was chosen by measurement (depth 0.3 m, dp 0.02, T 1.5 s, H 0.03 m, a 3 m block,
-  h = 2 dp, five gauges over t in [14, 20] s): Kr 0.139 at spacing 4, 0.093 at 5, 0.125 at 6,
-  0.177 at 7; a 4.5 m block at 5 reads 0.115, so differences of 0.03 are within what the
-  separation resolves in this short window. With the thesis kernel (sqrt(2) dp) the same scan read
+  h = 2 dp, five gauges over t in [14, 20] s, a -march=native build): Kr 0.139 at spacing 4,
+  0.093 at 5, 0.125 at 6, 0.177 at 7; a 4.5 m block at 5 reads 0.115. Rerun on the portable
+  x86-64-v3 build (the same numbers on every such machine): 0.145 at 5 (0.085 at the wave's
+  frequency alone), a 4.5 m block 0.111, a two-wavelength (4.68 m) block 0.167 over [14, 26] s.
+  `sponge_spacing_end` grades the block (equal segments whose spacing steps by one from the
+  entrance to the end): 8 to 4 read 0.107, 7 to 3 0.175. The pore flow is chaotic (the
+  same block read 0.093 and 0.145 on two builds), so differences of 0.03-0.05 are within what
+  the separation resolves in this short window. With the thesis kernel (sqrt(2) dp) the same scan read
   0.54 at 2 (a dense block reflects like a wall), 0.10 at 4, 0.11 at 5, 0.065 at 6, 0.029 at 7 and
   0.18 at 8 (too sparse: the wave crosses it, meets the end wall and crosses back).
   The thesis' sponge flume holds 29,275 fluid particles; ours holds what `pcbench run` reports.
@@ -63,7 +68,8 @@ from ..analysis.waves import breaking_height, stroke_for_height, wavelength
 from ..motion import piston_motion, read_motion_record, travel_x
 from ..params import Param, ParameterError, parse_probes
 from .base import Case, Geometry, require_resolved
-from .geometry import FLUID, WALL, WallSet, flat_bed, lattice_block, sparse_sites, vertical_wall
+from .geometry import (FLUID, WALL, WallSet, flat_bed, graded_spacings, lattice_block, sparse_sites,
+                       vertical_wall)
 
 ENDS = ("wall", "sponge", "damping")
 
@@ -94,7 +100,11 @@ class Wavemaker(Case):
         Param("sponge_length", 3.0, "m", "end=sponge: length of the porous block", low=0.0,
               low_open=True),
         Param("sponge_spacing", 5, "dp", "end=sponge: lattice spacing of the block's particles "
-              "(porosity 1 - 1/spacing^2)", kind=int, low=2, high=10),
+              "(porosity 1 - 1/spacing^2); with sponge_spacing_end, the spacing at its entrance",
+              kind=int, low=2, high=10),
+        Param("sponge_spacing_end", 0, "dp", "end=sponge: graded block, the spacing at its far end: "
+              "the block is cut into equal segments whose spacings step by one from sponge_spacing "
+              "to this; 0 = a uniform block", kind=int, low=0, high=10),
         Param("sponge_height", 0.0, "m", "end=sponge: block height above the bed; 0 = 1.5 depth",
               low=0.0),
         Param("damping_length", 0.0, "m", "end=damping: zone length; 0 = two linear wavelengths "
@@ -141,7 +151,12 @@ class Wavemaker(Case):
                                      f"{hb:.3g} m (Miche 1944) at T = {v['period']} s, h = {v['depth']} m; "
                                      f"allowed: 0 < wave_height < {hb:.3g}")
         if v["end"] == "sponge":
-            require_resolved(v, "sponge_length", per=2 * v["sponge_spacing"])
+            last = v["sponge_spacing_end"]
+            if last == 1:
+                raise ParameterError("sponge_spacing_end", "1 fills the block; allowed: 0 (uniform) "
+                                                           "or 2 .. 10")
+            spacings = graded_spacings(v["sponge_spacing"], last or v["sponge_spacing"])
+            require_resolved(v, "sponge_length", per=2 * sum(spacings))
         x_lo, x_hi = v["piston_x"], v["piston_x"] + v["flume_length"] + self.absorber_length(v)
         for p in v["probes"]:
             if p.get("frame") not in (None, "piston"):
@@ -200,19 +215,22 @@ class Wavemaker(Case):
         modifiers = []
         if v["end"] == "sponge":
             top = v["sponge_height"] or 1.5 * h
-            m = v["sponge_spacing"]
+            spacings = graded_spacings(v["sponge_spacing"], v["sponge_spacing_end"] or v["sponge_spacing"])
             n_s = int(round((x_end - x_absorb) / dp))
             ny_s = int(round(top / dp))
             sx, sy = lattice_block(x_absorb, 0.0, n_s, ny_s, dp)
-            pick = sparse_sites(x_absorb, 0.0, n_s, ny_s, dp, m)
+            pick = sparse_sites(n_s, ny_s, spacings)
             sponge = walls.add_group("sponge")
-            walls.add(sx[pick], sy[pick], WALL, sponge)
-            taken = np.zeros(fx.size, bool)            # fluid sites occupied by the block
-            ix = np.rint((fx - x_absorb) / dp - 0.5).astype(int)
+            walls.add(sx[pick.ravel()], sy[pick.ravel()], WALL, sponge)
+            ix = np.rint((fx - x_absorb) / dp - 0.5).astype(int)   # fluid sites occupied by the block
             iy = np.rint(fy / dp - 0.5).astype(int)
-            taken = (ix >= 0) & (ix % m == 0) & (iy % m == 0) & (iy < ny_s)
+            inside = (ix >= 0) & (ix < n_s) & (iy >= 0) & (iy < ny_s)
+            taken = np.zeros(fx.size, bool)
+            taken[inside] = pick[iy[inside], ix[inside]]
             fx, fy = fx[~taken], fy[~taken]
-            extra.update(sponge_porosity=1.0 - 1.0 / m ** 2, sponge_particles=int(pick.sum()))
+            extra.update(sponge_spacings=spacings,
+                         sponge_porosity=[1.0 - 1.0 / m ** 2 for m in spacings] if len(spacings) > 1
+                         else 1.0 - 1.0 / spacings[0] ** 2, sponge_particles=int(pick.sum()))
             extra["tensionless_groups"] += ("sponge",)
         elif v["end"] == "damping":
             modifiers.append(_core.DampingZone(x_absorb, x_end, v["damping_sigma"]))
