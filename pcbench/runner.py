@@ -8,9 +8,11 @@ import os
 import platform
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import zipfile
 from dataclasses import dataclass
@@ -294,7 +296,6 @@ class _Session:
         """Advance to t_end, writing rows, snapshots and checkpoints. Returns (status, message)."""
         solver, v = self.solver, self.v
         t_end, out_dt, snap_dt, ckpt_dt = v["t_end"], v["output_dt"], v["snapshot_dt"], v["checkpoint_dt"]
-        status, message = "completed", ""
         bar = None
         if progress:
             from tqdm import tqdm
@@ -302,8 +303,16 @@ class _Session:
             bar = tqdm(total=t_end, initial=solver.time, unit="s", unit_scale=False,
                        desc=f"{self.case}/{self.method}",
                        bar_format="{l_bar}{bar}| t={n:.3f}/{total:.3f} s [{elapsed}<{remaining}{postfix}]")
+        with _StopRequest() as stop:
+            return self._loop(bar, stop, t_end, out_dt, snap_dt, ckpt_dt)
+
+    def _loop(self, bar, stop, t_end, out_dt, snap_dt, ckpt_dt) -> tuple[str, str]:
+        solver = self.solver
+        status, message = "completed", ""
         try:
             while solver.time < t_end - _TIME_TOL:
+                if stop.requested:
+                    raise KeyboardInterrupt
                 target = min(self.output_index * out_dt, t_end)
                 t0 = time.perf_counter()
                 res = solver.advance(target, 2**62)
@@ -377,6 +386,30 @@ class _Session:
         })
         write_json_atomic(self.out / "manifest.json", self.manifest)
         return RunResult(self.out, self.manifest, read_timeseries(self.out / "timeseries.csv"))
+
+
+class _StopRequest:
+    """SIGINT (Ctrl-C) during a run only sets `requested`, which the step loop reads between output
+    times: a KeyboardInterrupt raised by Python's own handler is lost when it lands in a finaliser
+    or a callback ("Exception ignored in ..."), and the run then went on to t_end. Outside the main
+    thread (no signal handlers there) Python's KeyboardInterrupt is left as it is."""
+
+    def __init__(self):
+        self.requested = False
+        self._previous = None
+
+    def _handle(self, signum, frame):
+        self.requested = True
+
+    def __enter__(self):
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGINT, self._handle)
+        return self
+
+    def __exit__(self, *exc):
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
+        return False
 
 
 class _RowSink:
