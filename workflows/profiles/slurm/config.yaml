@@ -47,11 +47,13 @@ set-resources:
   efficiency_bench: {runtime: 60, mem_mb: 1000, cpus_per_task: threads}
   # Estimated from steps x particles x ns per particle-step (`pcbench bench --case`, 2 threads:
   # SPH about 120 ns, MPS about 4,300 ns): the thesis sloshing and SPHERIC 10 runs up to about
-  # 40 min; a 60 s thesis flume about 80 min (1.6 million steps, 26k particles), the sponge flume
-  # and the dp 0.01 runtime-against-error points (about 95k particles) up to about 3.5 hours;
+  # 40 min; a 60 s thesis flume (Adami wall, h = 2 dp: 300-360 ns on 2 threads, measured with
+  # `pcbench bench --case wavemaker`, 1.13 million steps) 2.7-2.9 h with the end wall (26k
+  # particles) and 3.2-4.0 h with the sponge or damping zone (35k); the dp 0.01 runtime-against-
+  # error points (12 s, about 140k particles, twice the steps) up to about 7 hours at c0 150;
   # a stability map runs its grid points one after the other (20 to 40 points of 1 to 5 min).
   sloshing_run: {runtime: 120, mem_mb: 1000, cpus_per_task: threads}
-  wavemaker_run: {runtime: 360, mem_mb: 2000, cpus_per_task: threads}
+  wavemaker_run: {runtime: 600, mem_mb: 2000, cpus_per_task: threads}
   stability_map: {runtime: 240, mem_mb: 1000, cpus_per_task: threads}
   # reads every run and draws the figures: under a minute, 150 MB
   report: {runtime: 10, mem_mb: 1000, cpus_per_task: 1}
