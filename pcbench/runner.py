@@ -390,9 +390,10 @@ class _Session:
 
 class _StopRequest:
     """SIGINT (Ctrl-C) during a run only sets `requested`, which the step loop reads between output
-    times: a KeyboardInterrupt raised by Python's own handler is lost when it lands in a finaliser
-    or a callback ("Exception ignored in ..."), and the run then went on to t_end. Outside the main
-    thread (no signal handlers there) Python's KeyboardInterrupt is left as it is."""
+    times. With Python's own handler the KeyboardInterrupt can be lost (one raised inside a
+    finaliser is printed as "Exception ignored" and dropped); an interrupted run was once seen
+    to go on to t_end and exit 0. Outside the main thread (no signal handlers there) Python's
+    KeyboardInterrupt is left as it is."""
 
     def __init__(self):
         self.requested = False
