@@ -179,7 +179,7 @@ def test_sponge_layer_reflects_at_most_10pct(sponge_reflection):
 @pytest.mark.acceptance
 def test_sponge_layer_absorbs_most_of_the_wave_kr_below_25pct(sponge_reflection):
     """The coarse flume's own gate: an absorbing block (measured 0.145) against a reflecting end
-    (the solid wall reads 0.9, a dense block of every 2nd site 0.54)."""
+    (the solid wall reads 0.9; with the thesis' kernel a dense block of every 2nd site read 0.54)."""
     assert sponge_reflection.Kr <= KR_SPONGE_GATE
 
 
