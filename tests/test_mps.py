@@ -147,6 +147,22 @@ def test_surface_extrapolation_gives_surface_particles_the_hydrostatic_pressure_
     assert abs(np.mean(p_top) / expected - 1.0) < 0.20
 
 
+def test_clip_acts_in_the_velocity_correction_while_outputs_keep_the_negative_pressures_solved(tmp_path):
+    # clip_negative_pressure sets P < 0 to 0 where the velocity correction reads it; the stored
+    # pressure (snapshots, probes, wall loads) stays the PPE's solution, whose time mean a clip would
+    # bias upwards (Buchner dp 0.02: 1.14 of the momentum balance clipped, 0.94 unclipped)
+    kw = dict(dp=0.02, t_end=0.3, vtk=False, threads=THREADS, snapshot_dt=0.05)
+    on = pcbench.run("dambreak", method="mps", out=tmp_path / "on", **kw)
+    off = pcbench.run("dambreak", method="mps", out=tmp_path / "off", clip_negative_pressure=False, **kw)
+    assert on.ok and off.ok
+    p_min = min(float(s["p"][s["kind"] == 0].min()) for s in on.snapshots())
+    ke_on, ke_off = on.timeseries.kinetic_energy.to_numpy(), off.timeseries.kinetic_energy.to_numpy()
+    print(f"clip on: lowest stored fluid pressure {p_min:.0f} Pa; KE at 0.3 s {ke_on[-1]:.4g} J "
+          f"(clip off {ke_off[-1]:.4g} J)")
+    assert p_min < 0.0
+    assert not np.array_equal(ke_on, ke_off)
+
+
 @pytest.mark.acceptance
 def test_dambreak_front_follows_martin_moyce_and_every_pressure_solve_converges():
     r = pcbench.run("dambreak", method="mps", dp=0.00375, t_end=0.3, vtk=False, threads=THREADS)

@@ -243,6 +243,19 @@ def buchner_mps(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
+def buchner_mps_coarse(tmp_path_factory):
+    """MPS (defaults) on Buchner at dp = 0.02 to tstar 5.2 (1 thread, about 30 s). Its wall
+    pressure is the noisiest of the resolutions (the wall-load integral's standard deviation is
+    about 40 % of its mean), so it shows any bias of the time mean: with the pressure stored
+    clipped at 0, as the velocity correction uses it, the same run read 1.14 of its balance."""
+    r = pcbench.run("buchner", method="mps", out=tmp_path_factory.mktemp("bu-mps-coarse"), dp=0.02,
+                    t_end=5.2 / np.sqrt(G / 0.6), max_density_deviation=0.5, threads=1, vtk=False,
+                    snapshot_dt=1.0)
+    assert r.ok, r.manifest["message"]
+    return r
+
+
+@pytest.fixture(scope="module")
 def buchner_adami_fine(tmp_path_factory):
     """SPH-Adami as buchner_p1, at the MPS fixture's dp = 0.01 (2 threads). Without the removal
     of rarefied particles this run stopped, on some machines (the rounding of their -march=native
@@ -287,9 +300,11 @@ def test_buchner_sph_dbc_force_sensor_matches_control_volume_balance_within_10pc
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-def test_buchner_mps_wall_load_matches_control_volume_balance_within_10pct(buchner_mps):
-    m = _runup(buchner_mps)
-    _print_runup("MPS dp 0.01", m)
+@pytest.mark.parametrize("dp", [0.02, 0.01])
+def test_buchner_mps_wall_load_matches_control_volume_balance_within_10pct(request, dp):
+    run = request.getfixturevalue("buchner_mps_coarse" if dp == 0.02 else "buchner_mps")
+    m = _runup(run)
+    _print_runup(f"MPS dp {dp:g}", m)
     assert abs(m["ratio_load"] - 1.0) < 0.10
 
 
@@ -325,11 +340,11 @@ def test_buchner_mps_loses_under_5pct_of_the_released_energy_before_impact(buchn
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured at dp 0.01 (x86-64-v3 build, 2 threads): MPS 804 N/m "
-                   "against SPH-Adami 894 N/m, 0.899 (0.976 on a -march=native build of another machine, "
-                   "where SPH read 824: the impact load is chaotic to about 8 %). Each balances its own "
-                   "momentum (MPS 1.035, SPH 1.011); the balances differ because MPS arrives slower (2.21 "
-                   "against 2.58 m/s) after losing 13.5 % of the released energy (SPH 1.6 %)")
+@pytest.mark.xfail(strict=True, reason="measured at dp 0.01 (2 threads): MPS 740 N/m against "
+                   "SPH-Adami 894 N/m, 0.828 (804, 0.899, while the stored MPS pressure was the clipped one). "
+                   "Each balances its own momentum (MPS 0.956, SPH 1.011); the balances differ because MPS "
+                   "arrives slower (2.21 against 2.58 m/s) after losing 13.5 % of the released energy (SPH "
+                   "1.6 %). At dp 0.005 (the workflow's) MPS reads 930 N/m, 1.05 of SPH-Adami's 882")
 def test_buchner_mps_wall_load_within_10pct_of_sph_adami(buchner_adami_fine, buchner_mps):
     sph, mps = _runup(buchner_adami_fine), _runup(buchner_mps)
     _print_runup("SPH-Adami dp 0.01", sph)

@@ -167,7 +167,7 @@ void MPSBase::surface_pressure() {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!surface_[i] || s_.kind[i] != FLUID) continue;
-    const double xi = s_.x[i], yi = s_.y[i], pi = s_.p[i];
+    const double xi = s_.x[i], yi = s_.y[i], pi = acting_pressure(i);
     double mxx = 0, mxy = 0, myy = 0, gx = 0, gy = 0, nx = 0, ny = 0;
     for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
       const std::size_t j = nb_.n_j[k];
@@ -176,8 +176,8 @@ void MPSBase::surface_pressure() {
       if (s_.kind[j] == DUMMY) continue;
       const double dx = s_.x[j] - xi, dy = s_.y[j] - yi;
       mxx += ex * dx; mxy += ex * dy; myy += ey * dy;
-      gx += (s_.p[j] - pi) * ex;
-      gy += (s_.p[j] - pi) * ey;
+      gx += (acting_pressure(j) - pi) * ex;
+      gy += (acting_pressure(j) - pi) * ey;
     }
     mxx *= c_moment; mxy *= c_moment; myy *= c_moment;
     const double det = mxx * myy - mxy * mxy, nn = std::hypot(nx, ny);
@@ -262,7 +262,7 @@ void MPSBase::assemble_ppe(double dt) {
     div *= c_div;
     const double rhs = (1.0 - g) * rho0 / dt * div + g * rho0 / (dt * dt) * (n0 - n_[i]) / n0;
     b_[r] = -rhs + dirichlet;
-    x0_[r] = s_.p[i];  // warm start
+    x0_[r] = acting_pressure(i);  // warm start
   }
 }
 
@@ -303,9 +303,10 @@ void MPSBase::solve_ppe() {
   interval_iters_max_ = std::max(interval_iters_max_, last_iters_);
   interval_resid_max_ = std::max(interval_resid_max_, last_resid_);
   const std::size_t n = s_.size();
-  const double p_floor = p_.clip_negative_pressure ? 0.0 : -std::numeric_limits<double>::infinity();
+  // the store keeps the PPE's solution; clip_negative_pressure acts where the velocity correction
+  // reads it (acting_pressure), so outputs and time means see the unbiased field
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) s_.p[i] = unknown_[i] >= 0 ? std::max(x_[unknown_[i]], p_floor) : p_surface_[i];
+  for (std::size_t i = 0; i < n; ++i) s_.p[i] = unknown_[i] >= 0 ? x_[unknown_[i]] : p_surface_[i];
 }
 
 // u = u* - dt/rho0 grad P (eq 8 with re_n and P_min_i, the minimum over i and its fluid/wall
@@ -324,11 +325,11 @@ void MPSBase::pressure_update(double dt) {
   const double c_moment = kDim / lat_n_.n0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    double pmin = s_.p[i];
+    double pmin = acting_pressure(i);
     if (s_.kind[i] != DUMMY && (cmps || s_.kind[i] == FLUID))
       for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
         const std::size_t j = nb_.n_j[k];
-        if (s_.kind[j] != DUMMY) pmin = std::min(pmin, s_.p[j]);
+        if (s_.kind[j] != DUMMY) pmin = std::min(pmin, acting_pressure(j));
       }
     pmin_[i] = pmin;
     if (correct && s_.kind[i] == FLUID) {
@@ -348,12 +349,13 @@ void MPSBase::pressure_update(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (s_.kind[i] != FLUID) continue;
-    const double pmin = pmin_[i], pi = cmps ? s_.p[i] : 0.0;
+    const double pmin = pmin_[i], pi = cmps ? acting_pressure(i) : 0.0;
     double gx = 0, gy = 0;
     for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
       const std::size_t j = nb_.n_j[k];
       if (s_.kind[j] == DUMMY) continue;
-      const double dpj = cmps ? (pi + s_.p[j]) - (pmin + pmin_[j]) : s_.p[j] - pmin;
+      const double pj = acting_pressure(j);
+      const double dpj = cmps ? (pi + pj) - (pmin + pmin_[j]) : pj - pmin;
       gx += dpj * nb_.n_ex[k];
       gy += dpj * nb_.n_ey[k];
     }

@@ -35,8 +35,9 @@ struct MPSParams {
   /// (corrective matrix, Khayyer & Gotoh 2011), so that it is exact for linear fields also where the
   /// support is cut by the free surface or the dummy layers.
   bool gradient_correction = true;
-  /// Set negative solved pressures to 0 before the velocity correction (Koshizuka & Oka 1996): the
-  /// pressure then only pushes, never pulls particles into clusters.
+  /// Set negative solved pressures to 0 in the velocity correction (Koshizuka & Oka 1996): the
+  /// pressure then only pushes, never pulls particles into clusters. The stored (output) pressure
+  /// stays the PPE's solution: a time mean of max(P, 0) over a noisy field is biased upwards.
   bool clip_negative_pressure = true;
   /// Free-surface particles carry the pressure of their depth instead of P = 0: the free surface
   /// lies dp/2 beyond a surface particle's centre, so P_s = max(0, -n . grad P) dp/2, with n the

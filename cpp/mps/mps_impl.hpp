@@ -139,6 +139,12 @@ class MPSBase : public Solver {
   void assemble_ppe(double dt);    // eq 34 source, eq 10 matrix
   void solve_ppe();
   void pressure_update(double dt); // eq 8 with P_min, then x += u dt
+  /// The pressure the velocity correction acts with: the stored PPE solution, or max(P, 0) with
+  /// clip_negative_pressure (Koshizuka & Oka 1996). The store keeps the solution itself, so that
+  /// outputs and their time means are not biased by cutting off the negative half of the noise.
+  double acting_pressure(std::size_t i) const {
+    return p_.clip_negative_pressure ? std::max(s_.p[i], 0.0) : s_.p[i];
+  }
 
   std::vector<double> n_, ustar_x_, ustar_y_, x0_;
   std::vector<double> p_surface_;         // Dirichlet pressure of each free-surface particle (0 elsewhere)

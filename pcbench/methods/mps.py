@@ -46,8 +46,9 @@ PARAMS = ParamSet([
     Param("gradient_correction", True, "-", "multiply the pressure gradient by the inverse of its "
           "moment matrix (corrective matrix, Khayyer & Gotoh 2011): exact for linear pressure also "
           "where the free surface or the dummy layers cut the support", kind=bool, cpp=True),
-    Param("clip_negative_pressure", True, "-", "set negative solved pressures to 0 (Koshizuka & Oka "
-          "1996): the pressure only pushes particles apart", kind=bool, cpp=True),
+    Param("clip_negative_pressure", True, "-", "set negative solved pressures to 0 in the velocity "
+          "correction (Koshizuka & Oka 1996): the pressure only pushes particles apart; outputs keep "
+          "the solved pressure", kind=bool, cpp=True),
     Param("surface_extrapolation", False, "-", "free-surface particles carry the pressure of their "
           "depth, max(0, -n . grad P) dp/2 (the surface lies dp/2 beyond their centre, along the "
           "outward normal n), instead of P = 0 at their centre", kind=bool, cpp=True),
