@@ -61,7 +61,9 @@ def run_summary(r) -> dict:
 def _label(r) -> str:
     v = r.manifest["parameters"]
     if r.manifest["method"] == "mps":
-        return "MPS"
+        from ..methods.mps import PARAMS as MPS_PARAMS
+        cfl = v.get("cfl", MPS_PARAMS["cfl"].default)
+        return "MPS" if cfl == MPS_PARAMS["cfl"].default else f"MPS cfl {cfl:g}"
     lab = f"{r.manifest['method'].upper()}-{v.get('wall', '').upper()}"
     if v.get("collision_a", 0) > 0:
         lab += f" coll({v['collision_a']:g},{v['collision_b']:g})"

@@ -46,6 +46,8 @@ studies:
       mps: {method: mps, set: {}}
       mps-dp0.02: {method: mps, set: {dp: 0.02}}
       mps-dp0.005: {method: mps, set: {dp: 0.005}}
+      # half the time step at dp 0.01 (dp 0.005's step): the MPS wall load's dependence on dt
+      mps-cfl0.1: {method: mps, set: {cfl: 0.1}}
   sloshing:
     # thesis 3.2 / 4.3 (P on the left wall at the still level, moving with the tank), Faltinsen et al.
     # (2000) elevation gauge, SPHERIC Test 10 sensor 1; SPH-DBC, SPH-Adami + collision, MPS
