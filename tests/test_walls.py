@@ -245,8 +245,8 @@ def buchner_mps(tmp_path_factory):
 @pytest.fixture(scope="module")
 def buchner_mps_coarse(tmp_path_factory):
     """MPS (defaults) on Buchner at dp = 0.02 to tstar 5.2 (1 thread, about 30 s). Its wall
-    pressure is the noisiest of the resolutions (the wall-load integral's standard deviation is
-    about 40 % of its mean), so it shows any bias of the time mean: with the pressure stored
+    pressure is the noisiest of the resolutions (the wall-load integral's standard deviation over
+    the window is 0.71 of its mean), so it shows any bias of the time mean: with the pressure stored
     clipped at 0, as the velocity correction uses it, the same run read 1.14 of its balance."""
     r = pcbench.run("buchner", method="mps", out=tmp_path_factory.mktemp("bu-mps-coarse"), dp=0.02,
                     t_end=5.2 / np.sqrt(G / 0.6), max_density_deviation=0.5, threads=1, vtk=False,

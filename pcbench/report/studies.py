@@ -16,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..analysis.front import EXPERIMENTS, front_comparison, front_error_summary, normalised_front  # noqa: E402
+from ..methods.mps import PARAMS as MPS_PARAMS  # noqa: E402
 from ..reference import load_reference  # noqa: E402
 from ..runner import load  # noqa: E402
 from .model import Figure, Section, Table, Threshold  # noqa: E402
@@ -61,9 +62,8 @@ def run_summary(r) -> dict:
 def _label(r) -> str:
     v = r.manifest["parameters"]
     if r.manifest["method"] == "mps":
-        from ..methods.mps import PARAMS as MPS_PARAMS
-        cfl = v.get("cfl", MPS_PARAMS["cfl"].default)
-        return "MPS" if cfl == MPS_PARAMS["cfl"].default else f"MPS cfl {cfl:g}"
+        cfl, default = v.get("cfl"), MPS_PARAMS["cfl"].default
+        return "MPS" if cfl in (None, default) else f"MPS cfl {cfl:g}"
     lab = f"{r.manifest['method'].upper()}-{v.get('wall', '').upper()}"
     if v.get("collision_a", 0) > 0:
         lab += f" coll({v['collision_a']:g},{v['collision_b']:g})"
