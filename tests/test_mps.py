@@ -117,6 +117,24 @@ def test_still_water_settles_to_hydrostatic_pressure():
     assert ts["ppe_residual_max"].max() < 1e-8
 
 
+def test_steps_of_dt_max_fill_each_output_interval_without_round_off_half_steps(tmp_path):
+    # a still tank steps at dt_max (1e-3 s, far below the CFL limit): 10 steps fill each 0.01 s
+    # output interval. The accumulated time carries round-off, so the last step's remainder can
+    # exceed dt_max by an ulp; it must still be one step (the PPE's number-density term scales
+    # with 1/dt^2, and two half steps changed the still tank's wall pressure by 9 %).
+    dt_max, out_dt = 1e-3, 0.01
+    r = pcbench.run("hydrostatic", method="mps", out=tmp_path / "still", dp=0.05, tank_length=0.5,
+                    depth=0.25, tank_height=0.3, t_end=1.0, output_dt=out_dt, dt_max=dt_max,
+                    vtk=False, threads=THREADS)
+    assert r.ok, r.manifest["message"]
+    ts = r.timeseries
+    steps = np.diff(ts["step"].to_numpy())
+    print(f"steps per output interval: {sorted(set(steps.tolist()))}; last-step dt "
+          f"{ts['dt'].min():.6g}..{ts['dt'].max():.6g} s")
+    assert np.all(steps == round(out_dt / dt_max))
+    assert np.allclose(ts["dt"].to_numpy()[1:], dt_max, rtol=1e-6)
+
+
 @pytest.mark.acceptance
 def test_surface_extrapolation_gives_surface_particles_the_hydrostatic_pressure_of_half_a_spacing(tmp_path):
     # still tank, 20 columns x 10 rows at dp 0.025: the top particle of each column sits dp/2

@@ -120,8 +120,9 @@ double MPSBase::time_step(double t_target) const {
   double dt = p_.dt_max;
   if (v2max > 0) dt = std::min(dt, p_.cfl * p_.dp / std::sqrt(v2max));
   if (p_.nu > 0) dt = std::min(dt, 0.2 * p_.dp * p_.dp / p_.nu);
+  // t_ accumulates round-off: a remainder within 1e-9 dt of dt is one step, not two half steps
   const double remaining = t_target - t_;
-  if (remaining <= dt) return remaining;
+  if (remaining <= dt * (1.0 + 1e-9)) return remaining;
   if (remaining < 2.0 * dt) return 0.5 * remaining;
   return dt;
 }
