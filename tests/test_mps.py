@@ -138,11 +138,10 @@ def test_steps_of_dt_max_fill_each_output_interval_without_round_off_half_steps(
 @pytest.mark.acceptance
 def test_surface_extrapolation_gives_surface_particles_the_hydrostatic_pressure_of_half_a_spacing(tmp_path):
     # still tank, 20 columns x 10 rows at dp 0.025: the top particle of each column sits dp/2
-    # below the free surface, where still water has P = rho g dp/2 (122.6 Pa; the default
-    # Dirichlet condition puts 0 there). The extrapolation takes the previous field's gradient,
-    # which in the first ~3 s is noise: measured, the top row's mean pressure is 4-21 Pa over
-    # each of the first 4 s, then 109-120 Pa. Checked as the mean of 10 snapshots over [5, 6] s
-    # (tolerance 20 %).
+    # below the free surface, where still water has P = rho g dp/2 (122.6 Pa; the thesis'
+    # Dirichlet condition, surface_extrapolation=false, puts 0 there). The extrapolation takes the
+    # previous field's gradient, which in the first seconds is noise. Checked as the mean of 10
+    # snapshots over [5, 6] s (tolerance 20 %); measured 113.9 Pa.
     dp = 0.025
     r = pcbench.run("hydrostatic", method="mps", out=tmp_path / "still", dp=dp, tank_length=0.5, depth=0.25,
                     tank_height=0.3, t_end=6.0, vtk=False, threads=THREADS, snapshot_dt=0.1,

@@ -14,11 +14,13 @@ Measured (dp 0.025, 20 s, this commit):
   their own continuity density).
 - SPH-Adami: KE 3e-25 M g h, no crossing; F +0.05 %, P +1.38 % of rho g h (+1.34 % at dp 0.0125):
   the deeper wall layers carry part of the load, so the first layer's pressure overstates it.
-- MPS (corrected gradient, negative pressures clipped): completes the 20 s with no crossing, its
-  kinetic energy at 3.6e-5 M g h over 5-10 s and 1.6e-5 over the last 5 s (the bound is 1e-5);
-  P reads -5.1 % of rho g h, of which -5 % is its surface particles carrying P = 0 dp/2 below
-  the surface. The scheme before (uncorrected P_min gradient, no clip) stopped as unstable at
-  t = 9.68 s (a particle left the domain).
+- MPS (defaults: corrected gradient, clip in the velocity correction, hydrostatic dummy ghosts,
+  surface extrapolation): completes the 20 s with no crossing; kinetic energy 6.9e-5 M g h over
+  5-10 s and 3.9e-5 over the last 5 s (the bound is 1e-5); P reads -2.25 % of rho g h (std 0.37 %).
+  Most of it is compression: the number-density term holds the interior n at n0 (mean 1.000)
+  while the particles leave the square lattice for a denser packing of the same n, and the top row
+  sinks 0.1 dp (1.1 % of the column) by 12 s; the top row carries 117 Pa of rho g dp/2 = 123. With the thesis' wall and surface (dummies outside the PPE,
+  P = 0 at surface centres) P reads -6.7 % and the kinetic energy 5.6e-5 over the last 5 s.
 """
 import numpy as np
 import pytest
@@ -36,11 +38,11 @@ KE_BOUND = 1e-5     # x M g h
 P_TOL = 0.01
 
 MPS_NOISY = ("measured at dp 0.025: MPS completes 20 s without a wall crossing, but its kinetic energy "
-                "stays at 3.6e-5 M g h over 5-10 s and 1.6e-5 over the last 5 s (bound 1e-5), and its wall "
-                "pressure reads -5.1 % of rho g h (its surface particles carry P = 0 dp/2 below the surface: "
-                "-5 % at 10 particles deep). Variants at dp 0.025: dt_max 5e-4 6.4e-6 M g h but P +1.6 %; "
-                "a collision range of 0.9 dp 5e-4; the scheme before the corrected gradient and the pressure "
-                "clip went unstable at t = 9.68 s")
+             "stays at 6.9e-5 M g h over 5-10 s and 3.9e-5 over the last 5 s (bound 1e-5), and its wall "
+             "pressure reads -2.25 % of rho g h: the particles settle into a packing denser than the "
+             "square lattice at the same number density n0 (the top row sinks 0.1 dp). Variants at dp "
+             "0.025: relaxation 0.03 -1.4 % but 6-9e-5 M g h; dt_max 5e-4 -2.0 %, 1.5e-4 M g h; the "
+             "thesis' wall and surface -6.7 %, 5.6e-5 M g h")
 XFAIL_LOAD = {"mps": MPS_NOISY}
 
 

@@ -247,7 +247,10 @@ def buchner_mps_coarse(tmp_path_factory):
     """MPS (defaults) on Buchner at dp = 0.02 to tstar 5.2 (1 thread, about 30 s). Its wall
     pressure is the noisiest of the resolutions (the wall-load integral's standard deviation over
     the window is 0.71 of its mean), so it shows any bias of the time mean: with the pressure stored
-    clipped at 0, as the velocity correction uses it, the same run read 1.14 of its balance."""
+    clipped at 0, as the velocity correction uses it, the same run read 1.14 of its balance. It
+    steps at dt_max: with the time step's round-off half steps it read 0.944; with them fixed, 0.847
+    with the thesis' dummies and surface and 0.918 with the default hydrostatic ghosts and surface
+    extrapolation."""
     r = pcbench.run("buchner", method="mps", out=tmp_path_factory.mktemp("bu-mps-coarse"), dp=0.02,
                     t_end=5.2 / np.sqrt(G / 0.6), max_density_deviation=0.5, threads=1, vtk=False,
                     snapshot_dt=1.0)
@@ -325,8 +328,8 @@ def test_buchner_sph_adami_loses_under_5pct_of_the_released_energy_before_impact
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured at dp 0.01: MPS loses 13.5 % of the released potential "
-                   "energy before the front meets the wall (SPH-Adami 1.6 %; at dp 0.02 MPS 21.8 %, SPH 3.7 %). "
+@pytest.mark.xfail(strict=True, reason="measured at dp 0.01: MPS loses 13.2 % of the released potential "
+                   "energy before the front meets the wall (SPH-Adami 1.6 %; at dp 0.02 MPS 19.1 %, SPH 3.7 %). "
                    "Before the corrected gradient and the pressure clip it lost 19 % (dp 0.01) and 27 % (dp 0.02). "
                    "The fluid-fluid collision model (a 0.97, b 0.2) is the remaining sink: by t = 0.2 s most "
                    "nearest-neighbour distances are below 0.97 dp in both methods, so it fires on most particles. "
@@ -340,11 +343,12 @@ def test_buchner_mps_loses_under_5pct_of_the_released_energy_before_impact(buchn
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured at dp 0.01 (2 threads): MPS 740 N/m against "
-                   "SPH-Adami 894 N/m, 0.828 (804, 0.899, while the stored MPS pressure was the clipped one). "
-                   "Each balances its own momentum (MPS 0.956, SPH 1.011); the balances differ because MPS "
-                   "arrives slower (2.21 against 2.58 m/s) after losing 13.5 % of the released energy (SPH "
-                   "1.6 %). At dp 0.005 (the workflow's) MPS reads 930 N/m, 1.05 of SPH-Adami's 882")
+@pytest.mark.xfail(strict=True, reason="measured at dp 0.01 (2 threads): MPS 767 N/m against "
+                   "SPH-Adami 894 N/m, 0.857 (724 with the thesis' dummies outside the PPE and P = 0 at "
+                   "surface centres). Each balances its own momentum (MPS 0.991, SPH 1.011); the balances "
+                   "differ because MPS arrives slower (2.14 against 2.58 m/s) after losing 13.2 % of the "
+                   "released energy (SPH 1.6 %). At dp 0.005 (the workflow's) MPS reads 950 N/m, "
+                   "1.08 of SPH-Adami's 882")
 def test_buchner_mps_wall_load_within_10pct_of_sph_adami(buchner_adami_fine, buchner_mps):
     sph, mps = _runup(buchner_adami_fine), _runup(buchner_mps)
     _print_runup("SPH-Adami dp 0.01", sph)
@@ -355,14 +359,12 @@ def test_buchner_mps_wall_load_within_10pct_of_sph_adami(buchner_adami_fine, buc
 # ---------------------------------------------------------------- MPS reads its wall pressure
 @pytest.mark.acceptance
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured at dp 0.01: +2.7 % over t in [1, 2] s (+2.3 % over [1, 3] s, "
-                   "steady: +2.3 to +2.7 % per half second). The scheme before the corrected gradient and the "
-                   "pressure clip read -2.9 % over [1, 2] s (-2.2 % over [1, 3] s), swinging between -4.2 % and "
-                   "+3.3 % per half second, so its pass over [0.5, 1] s was the window's luck; part of the "
-                   "offset is the surface particles' P = 0 dp/2 below the surface (-1 % here)")
 def test_hydrostatic_mps_bottom_wall_pressure_within_2pct(tmp_path):
     # MPS pressure is noisy per sample (~20 % of rho g h): averaged over the second of 2 s, after
-    # the start-up oscillation
+    # the start-up oscillation. Measured: -1.67 % with the defaults (hydrostatic dummy ghosts and
+    # surface extrapolation); -2.00 % with dummies outside the PPE and P = 0 at surface centres
+    # (the thesis' wall and surface); +2.7 % before the time-step round-off fix, whose half steps
+    # stiffened the number-density term.
     r = pcbench.run("hydrostatic", method="mps", out=tmp_path / "mps", dp=0.01, t_end=2.0,
                     output_dt=0.005, threads=2, vtk=False, snapshot_dt=2.0)
     assert r.ok, r.manifest["message"]

@@ -31,6 +31,7 @@ void register_mps(py::module_& m) {
       .def_readwrite("gradient_correction", &MPSParams::gradient_correction)
       .def_readwrite("clip_negative_pressure", &MPSParams::clip_negative_pressure)
       .def_readwrite("surface_extrapolation", &MPSParams::surface_extrapolation)
+      .def_readwrite("dummy_hydrostatic", &MPSParams::dummy_hydrostatic)
       .def_readwrite("cfl", &MPSParams::cfl).def_readwrite("dt_max", &MPSParams::dt_max)
       .def_readwrite("collision_a", &MPSParams::collision_a)
       .def_readwrite("collision_b", &MPSParams::collision_b)

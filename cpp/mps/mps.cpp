@@ -128,15 +128,22 @@ double MPSBase::time_step(double t_target) const {
 }
 
 // u* = u + dt (nu lap u + g) for fluid (eq 27, Laplacian eq 10 with re_lap); walls keep the
-// prescribed velocity. Wall and dummy neighbours enter the Laplacian with their velocity (no slip).
+// prescribed velocity, plus dt g with dummy_hydrostatic (their u* is then the velocity whose
+// correction by the Neumann wall pressure gradient rho0 (g - a_w) gives back u_w + dt a_w).
+// Wall and dummy neighbours enter the Laplacian with their velocity (no slip).
 void MPSBase::explicit_step(double dt) {
   const std::size_t n = s_.size();
   ustar_x_.resize(n);
   ustar_y_.resize(n);
   const double c = p_.nu * 2.0 * kDim / (lat_lap_.n0 * lat_lap_.lambda0);
+  const bool wall_gravity = p_.dummy_hydrostatic;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (s_.kind[i] != FLUID) { ustar_x_[i] = s_.vx[i]; ustar_y_[i] = s_.vy[i]; continue; }
+    if (s_.kind[i] != FLUID) {
+      ustar_x_[i] = s_.vx[i] + (wall_gravity ? dt * p_.gx : 0.0);
+      ustar_y_[i] = s_.vy[i] + (wall_gravity ? dt * p_.gy : 0.0);
+      continue;
+    }
     const double vxi = s_.vx[i], vyi = s_.vy[i];
     double lx = 0, ly = 0;
     for (std::int64_t k = nb_.lap_start[i]; k < nb_.lap_start[i + 1]; ++k) {
@@ -192,9 +199,13 @@ void MPSBase::surface_pressure() {
 // PPE (eq 34, Tanaka & Masunaga 2010):
 //   lap P_i = (1 - gamma) rho0/dt div u*_i + gamma rho0/dt^2 (n0 - n_i)/n0,
 // with the eq 10 Laplacian (re_lap) and the eq 9 divergence (re_n). Unknowns: fluid and wall
-// particles off the free surface. Surface neighbours are Dirichlet (P = 0, so they add to the
-// diagonal only); dummy neighbours are outside the PPE and do not enter the Laplacian. We assemble
-// A = -lap (symmetric, positive definite when every connected set touches the surface).
+// particles off the free surface. Surface neighbours are Dirichlet (P = 0, or their extrapolated
+// P_s: diagonal and right-hand side). Dummy neighbours are not unknowns. By default (the thesis)
+// they do not enter the Laplacian, which the cut support then turns into a wall condition that
+// only the number-density term closes. With dummy_hydrostatic they enter it as ghosts,
+// P_d = P_i + rho0 (g - a_w) . (r_d - r_i): the Neumann condition dP/dn = rho0 (g - a_w) . n of
+// the projection method, whose known part goes to the right-hand side (A stays symmetric).
+// We assemble A = -lap (symmetric, positive definite when every connected set touches the surface).
 void MPSBase::assemble_ppe(double dt) {
   const std::size_t n = s_.size();
   surface_pressure();
@@ -231,6 +242,7 @@ void MPSBase::assemble_ppe(double dt) {
   const double c_lap = 2.0 * kDim / (lat_lap_.n0 * lat_lap_.lambda0);
   const double c_div = kDim / lat_n_.n0;
   const double g = p_.relaxation, rho0 = p_.rho0, n0 = lat_n_.n0;
+  const bool ghosts = p_.dummy_hydrostatic;
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < nu; ++r) {
     const std::size_t i = row_particle_[r];
@@ -240,7 +252,15 @@ void MPSBase::assemble_ppe(double dt) {
     double diag = 0, dirichlet = 0;
     for (std::int64_t k = nb_.lap_start[i]; k < nb_.lap_start[i + 1]; ++k) {
       const std::size_t j = nb_.lap_j[k];
-      if (s_.kind[j] == DUMMY) continue;
+      if (s_.kind[j] == DUMMY) {
+        if (ghosts) {  // ghost P_j - P_i = rho0 (g - a_w) . (r_j - r_i), known: to the right-hand side
+          double awx, awy;
+          wall_acceleration(j, awx, awy);
+          dirichlet += c_lap * nb_.lap_w[k] * rho0 *
+                       ((p_.gx - awx) * (s_.x[j] - s_.x[i]) + (p_.gy - awy) * (s_.y[j] - s_.y[i]));
+        }
+        continue;
+      }
       const double a = c_lap * nb_.lap_w[k];
       diag += a;
       const int uj = unknown_[j];

@@ -42,7 +42,12 @@ struct MPSParams {
   /// Free-surface particles carry the pressure of their depth instead of P = 0: the free surface
   /// lies dp/2 beyond a surface particle's centre, so P_s = max(0, -n . grad P) dp/2, with n the
   /// outward normal and grad P the corrected gradient of the previous step's pressure field.
-  bool surface_extrapolation = false;
+  bool surface_extrapolation = true;
+  /// Dummy layers enter the PPE Laplacian as ghosts that carry the row particle's pressure plus
+  /// the hydrostatic rise rho0 (g - a_w) . (r_d - r_i), a Neumann condition dP/dn = rho0 (g - a_w) . n
+  /// at the wall; the walls' intermediate velocity then carries gravity too, u*_w = u_w + dt g
+  /// (so that u^{n+1}_w = u*_w - dt grad P / rho0 is the prescribed wall velocity).
+  bool dummy_hydrostatic = true;
   double cfl = 0.2;                ///< dt <= cfl dp / v_max
   double dt_max = 1e-3;
   double collision_a = 0.97;       ///< fluid-fluid collision range a dp (eq 35); 0 = off

@@ -49,16 +49,21 @@ PARAMS = ParamSet([
     Param("clip_negative_pressure", True, "-", "set negative solved pressures to 0 in the velocity "
           "correction (Koshizuka & Oka 1996): the pressure only pushes particles apart; outputs keep "
           "the solved pressure", kind=bool, cpp=True),
-    Param("surface_extrapolation", False, "-", "free-surface particles carry the pressure of their "
+    Param("surface_extrapolation", True, "-", "free-surface particles carry the pressure of their "
           "depth, max(0, -n . grad P) dp/2 (the surface lies dp/2 beyond their centre, along the "
           "outward normal n), instead of P = 0 at their centre", kind=bool, cpp=True),
+    Param("dummy_pressure", "hydrostatic", "-", "hydrostatic: dummy layers enter the PPE Laplacian as "
+          "ghosts carrying the row particle's pressure plus rho0 (g - a_w) . (r_d - r_i), the Neumann "
+          "wall condition of the projection method, and the walls' intermediate velocity carries gravity; "
+          "outside: dummies are left out of the Laplacian (the thesis)",
+          kind=str, choices=("outside", "hydrostatic")),
     Param("cfl", 0.2, "-", "Courant number: dt <= cfl dp / v_max", low=0.0, high=1.0, low_open=True, cpp=True),
     Param("dt_max", 1e-3, "s", "largest time step", low=0.0, low_open=True, high=1.0, cpp=True),
     Param("collision_a", 0.97, "dp", "collision range a dp (eq 35; Lee et al. via the thesis: 0.97); "
           "fluid-fluid, and walls whose group sets none; 0 = off", low=0.0, high=1.5, cpp=True),
     Param("collision_b", 0.2, "-", "collision restitution b (eq 35; Lee et al.: 0.2)", low=0.0,
           high=1.0, cpp=True),
-    Param("wall", "mps", "-", "wall treatment: wall particles in the PPE, dummy layers outside it",
+    Param("wall", "mps", "-", "wall treatment: wall particles in the PPE, dummy layers behind them (dummy_pressure)",
           kind=str, choices=("mps",)),
 ])
 
@@ -85,6 +90,7 @@ def build_solver(values: dict, geom) -> "_core.Solver":
     p.re_n = values["re_n_factor"] * dp
     p.re_lap = values["re_lap_factor"] * dp
     p.surface_both = values["surface_rule"] == "both"
+    p.dummy_hydrostatic = values["dummy_pressure"] == "hydrostatic"
     p.preconditioner = getattr(_core.PPEPreconditioner, values["ppe_preconditioner"])
     p.domain = _core.Box(*geom.domain)
     solver = _core.make_mps(p, values["weight"])
