@@ -31,7 +31,8 @@ def _finish(fig, axes, sec: Section, report: Path, name: str, caption: str, lege
     """Grid and legend on every axis, save the figure as report/name and list it in the section."""
     for ax in np.atleast_1d(axes).ravel():
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=legend_size)
+        if ax.get_legend_handles_labels()[1]:   # an axis of unlabelled lines gets no empty legend
+            ax.legend(fontsize=legend_size)
     fig.tight_layout()
     fig.savefig(report / name, dpi=110)
     plt.close(fig)
