@@ -136,14 +136,11 @@ void MPSBase::explicit_step(double dt) {
   ustar_x_.resize(n);
   ustar_y_.resize(n);
   const double c = p_.nu * 2.0 * kDim / (lat_lap_.n0 * lat_lap_.lambda0);
-  const bool wall_gravity = p_.dummy_hydrostatic;
+  const double wall_dvx = p_.dummy_hydrostatic ? dt * p_.gx : 0.0;
+  const double wall_dvy = p_.dummy_hydrostatic ? dt * p_.gy : 0.0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (s_.kind[i] != FLUID) {
-      ustar_x_[i] = s_.vx[i] + (wall_gravity ? dt * p_.gx : 0.0);
-      ustar_y_[i] = s_.vy[i] + (wall_gravity ? dt * p_.gy : 0.0);
-      continue;
-    }
+    if (s_.kind[i] != FLUID) { ustar_x_[i] = s_.vx[i] + wall_dvx; ustar_y_[i] = s_.vy[i] + wall_dvy; continue; }
     const double vxi = s_.vx[i], vyi = s_.vy[i];
     double lx = 0, ly = 0;
     for (std::int64_t k = nb_.lap_start[i]; k < nb_.lap_start[i + 1]; ++k) {
@@ -243,6 +240,17 @@ void MPSBase::assemble_ppe(double dt) {
   const double c_div = kDim / lat_n_.n0;
   const double g = p_.relaxation, rho0 = p_.rho0, n0 = lat_n_.n0;
   const bool ghosts = p_.dummy_hydrostatic;
+  if (ghosts) {  // g - a_w of every dummy, once per step (a_w costs a rigid-motion evaluation)
+    ghost_gx_.resize(n);
+    ghost_gy_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      double ax = 0.0, ay = 0.0;
+      if (s_.kind[i] == DUMMY) wall_acceleration(i, ax, ay);
+      ghost_gx_[i] = p_.gx - ax;
+      ghost_gy_[i] = p_.gy - ay;
+    }
+  }
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < nu; ++r) {
     const std::size_t i = row_particle_[r];
@@ -253,12 +261,9 @@ void MPSBase::assemble_ppe(double dt) {
     for (std::int64_t k = nb_.lap_start[i]; k < nb_.lap_start[i + 1]; ++k) {
       const std::size_t j = nb_.lap_j[k];
       if (s_.kind[j] == DUMMY) {
-        if (ghosts) {  // ghost P_j - P_i = rho0 (g - a_w) . (r_j - r_i), known: to the right-hand side
-          double awx, awy;
-          wall_acceleration(j, awx, awy);
+        if (ghosts)  // ghost P_j - P_i = rho0 (g - a_w) . (r_j - r_i), known: to the right-hand side
           dirichlet += c_lap * nb_.lap_w[k] * rho0 *
-                       ((p_.gx - awx) * (s_.x[j] - s_.x[i]) + (p_.gy - awy) * (s_.y[j] - s_.y[i]));
-        }
+                       (ghost_gx_[j] * (s_.x[j] - s_.x[i]) + ghost_gy_[j] * (s_.y[j] - s_.y[i]));
         continue;
       }
       const double a = c_lap * nb_.lap_w[k];
@@ -419,7 +424,7 @@ std::size_t MPSBase::method_heap_bytes() const {
   };
   std::size_t b = nb_bytes(nb_);
   for (const auto& l : nb_local_) b += nb_bytes(l);
-  for (const auto* v : {&n_, &p_by_id_, &ustar_x_, &ustar_y_, &x0_, &p_surface_, &pmin_, &cxx_, &cxy_, &cyy_}) b += v->capacity() * sizeof(double);  // p_by_id_: the base's sort scratch
+  for (const auto* v : {&n_, &p_by_id_, &ustar_x_, &ustar_y_, &x0_, &p_surface_, &pmin_, &cxx_, &cxy_, &cyy_, &ghost_gx_, &ghost_gy_}) b += v->capacity() * sizeof(double);  // p_by_id_: the base's sort scratch
   b += (count_n_.capacity() + unknown_.capacity() + row_particle_.capacity() + row_nnz_.capacity()) * sizeof(std::int32_t);
   b += surface_.capacity();
   b += static_cast<std::size_t>(A_.nonZeros()) * (sizeof(double) + sizeof(int)) +

@@ -148,6 +148,7 @@ class MPSBase : public Solver {
 
   std::vector<double> n_, ustar_x_, ustar_y_, x0_;
   std::vector<double> p_surface_;         // Dirichlet pressure of each free-surface particle (0 elsewhere)
+  std::vector<double> ghost_gx_, ghost_gy_;  // g - a_w of each dummy (dummy_hydrostatic)
   std::vector<double> pmin_;              // P_min of each particle over its non-dummy neighbours
   std::vector<double> cxx_, cxy_, cyy_;   // corrective matrix of the gradient (gradient_correction)
   std::vector<std::int32_t> count_n_;     // N_i: neighbours within re_n
