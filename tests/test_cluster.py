@@ -1,7 +1,9 @@
 """The workflows on a real SLURM cluster: a one-node cluster (munge, MariaDB + slurmdbd for
 accounting, slurmctld and slurmd, this host as controller and compute node) is started by the
-test, the quick workflow runs through `--profile workflows/profiles/slurm`, and everything is
-stopped and removed afterwards.
+test, three studies of the quick workflow (every rule family's machinery is the same: one
+`pcbench run` per job, the report reading each run's folder) run through `--profile
+workflows/profiles/slurm`, and everything is stopped and removed afterwards. Their report must
+match the local quick run's on those studies, threshold by threshold.
 
 Needs root and Debian's slurm-wlm 22.05 packages (`.ci/run` installs them). Without them the
 tests skip with the reason; under CI (CI set) they fail instead, since there they must run.
@@ -27,6 +29,10 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEFILE = ROOT / "workflows" / "Snakefile"
 QUICK = ROOT / "workflows" / "config" / "quick.yaml"
+# the studies the cluster runs: 8 jobs of four rule families, the report's included (the whole
+# quick workflow took 257 s through this one-node cluster against 114 s locally, five of its
+# studies 128 s: each job costs an sbatch, a job step and a snakemake start)
+SLURM_STUDIES = ("hydrostatic", "collision_sensitivity", "stability")
 PROFILE = ROOT / "workflows" / "profiles" / "slurm"
 IN_CI = os.environ.get("CI", "").lower() not in ("", "0", "false", "no")
 
@@ -345,11 +351,14 @@ def job_stats(output):
     return {rule: int(n) for rule, n in re.findall(r"^(\w+)\s+(\d+)$", m.group(1), re.M)}
 
 
-def verdicts(index: Path):
-    """{study title: [(threshold, measured, verdict)]} from a report's threshold tables."""
+def verdicts(index: Path, studies=None):
+    """{study title: [(threshold, measured, verdict)]} from a report's threshold tables; only the
+    sections of `studies` (their ids are the configuration's study keys) when given."""
     text = index.read_text()
     out = {}
-    for title, body in re.findall(r'<section id="[^"]+">\s*<h2>(.*?)</h2>(.*?)</section>', text, re.S):
+    for key, title, body in re.findall(r'<section id="([^"]+)">\s*<h2>(.*?)</h2>(.*?)</section>', text, re.S):
+        if studies is not None and key not in studies:
+            continue
         rows = re.findall(r'<tr class="threshold"><td>(.*?)</td><td class="measured">([^<]*)</td>'
                           r'.*?<td class="(pass|fail)">', body, re.S)
         out[_html.unescape(title)] = [(_html.unescape(n), m, v) for n, m, v in rows]
@@ -369,21 +378,33 @@ def run_rows(index: Path):
 TIMING = re.compile(r"ns/particle/step|wall seconds")
 
 
+def subset_config(folder: Path) -> Path:
+    """The quick configuration with only SLURM_STUDIES, written into `folder`."""
+    cfg = yaml.safe_load(QUICK.read_text())
+    missing = [k for k in SLURM_STUDIES if k not in cfg["studies"]]
+    assert not missing, f"quick.yaml has no {missing}"
+    cfg["studies"] = {k: v for k, v in cfg["studies"].items() if k in SLURM_STUDIES}
+    path = folder / "quick-slurm.yaml"
+    path.write_text(yaml.safe_dump(cfg, sort_keys=False))
+    return path
+
+
 @pytest.fixture(scope="module")
 def slurm_quick(cluster, tmp_path_factory):
     wd = tmp_path_factory.mktemp("wf-slurm")
-    r = snakemake(cluster, "--configfile", str(QUICK), cwd=wd)
-    print(f"\nquick workflow through SLURM: {r.seconds:.0f} s")
+    r = snakemake(cluster, "--configfile", str(subset_config(wd)), cwd=wd)
+    print(f"\n{len(SLURM_STUDIES)} quick studies through SLURM: {r.seconds:.0f} s")
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-6000:]
     return wd, r
 
 
 def run_local_quick(tmp_path_factory):
+    """The cluster's studies run locally (when the session has no local quick run of its own)."""
     wd = tmp_path_factory.mktemp("wf-local")
     t0 = time.monotonic()
-    r = subprocess.run(["snakemake", "-s", str(SNAKEFILE), "--cores", "2", "--configfile", str(QUICK)],
+    r = subprocess.run(["snakemake", "-s", str(SNAKEFILE), "--cores", "2", "--configfile", str(subset_config(wd))],
                        cwd=wd, capture_output=True, text=True, timeout=1500)
-    print(f"\nquick workflow locally: {time.monotonic() - t0:.0f} s")
+    print(f"\nquick studies locally: {time.monotonic() - t0:.0f} s")
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     return wd
 
@@ -423,7 +444,7 @@ def test_slurm_report_records_host_and_job_of_every_run(cluster, slurm_quick):
     wd, _ = slurm_quick
     jobs = {j["JobIDRaw"]: j for j in cluster.sacct()}
     rows = run_rows(wd / "results-quick" / "report" / "index.html")
-    assert len(rows) >= 17, rows
+    assert len(rows) >= 5, rows
     for run, host, job in rows:
         assert host == cluster.node, (run, host)
         assert job in jobs, (run, job)
@@ -432,10 +453,14 @@ def test_slurm_report_records_host_and_job_of_every_run(cluster, slurm_quick):
 
 
 def compare_with_local(slurm_index: Path, local_wd: Path):
-    slurm = verdicts(slurm_index)
-    local = verdicts(local_wd / "results-quick" / "report" / "index.html")
-    assert list(slurm) == list(local), "the SLURM run's report has other studies than the local run's"
-    for study in local:
+    """Each of SLURM_STUDIES in the SLURM report against the same study in the local report (which
+    may hold more: test_workflow.py's local run is the whole quick workflow). The efficiency
+    section, which every report has (the cost of its runs), is left out: it is all wall time."""
+    slurm = verdicts(slurm_index, SLURM_STUDIES)
+    local = verdicts(local_wd / "results-quick" / "report" / "index.html", SLURM_STUDIES)
+    assert len(slurm) == len(SLURM_STUDIES), f"the SLURM report's studies: {list(slurm)}"
+    assert list(local) == list(slurm), f"studies: SLURM {list(slurm)}, local {list(local)}"
+    for study in slurm:
         assert [n for n, _, _ in slurm[study]] == [n for n, _, _ in local[study]], study
         same = [(n, m, v) for n, m, v in local[study] if not TIMING.search(n)]
         assert [(n, m, v) for n, m, v in slurm[study] if not TIMING.search(n)] == same, \
@@ -446,7 +471,7 @@ def compare_with_local(slurm_index: Path, local_wd: Path):
 
 def test_slurm_report_same_studies_and_verdicts_as_local_run(slurm_quick, request, tmp_path_factory,
                                                              at_session_end):
-    """Same studies, thresholds, measured values and verdicts as the local quick run. Where the
+    """Each study's thresholds, measured values and verdicts as in the local quick run. Where the
     session runs test_workflow.py's local quick run anyway, the comparison waits for it (at the
     end of the session: a difference then shows as an error at teardown of the session's last
     test) rather than run the quick workflow locally a second time."""
@@ -467,7 +492,7 @@ def test_slurm_report_same_studies_and_verdicts_as_local_run(slurm_quick, reques
 def test_second_invocation_submits_nothing(cluster, slurm_quick):
     wd, _ = slurm_quick
     before = len(cluster.sacct())
-    r = snakemake(cluster, "--configfile", str(QUICK), cwd=wd)
+    r = snakemake(cluster, "--configfile", str(wd / "quick-slurm.yaml"), cwd=wd)
     assert r.returncode == 0, r.stderr[-3000:]
     assert "Nothing to be done" in r.stdout + r.stderr
     assert len(cluster.sacct()) == before
