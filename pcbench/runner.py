@@ -197,7 +197,8 @@ _TIME_TOL = 1e-12
 
 class _Session:
     """A case's geometry, solver, diagnostics and run-folder writers, and the output schedule:
-    rows at multiples of output_dt (and t_end), snapshots at the first row at or after each
+    rows at multiples of output_dt (and t_end; a multiple within half an output_dt before t_end
+    gives way to t_end, so that no sliver of a step is left), snapshots at the first row at or after each
     multiple of snapshot_dt (and t_end), checkpoints at the first row at or after each multiple
     of checkpoint_dt. Indices, not sums, give the schedule, so a resumed run keeps it."""
 
@@ -314,6 +315,11 @@ class _Session:
                 if stop.requested:
                     raise KeyboardInterrupt
                 target = min(self.output_index * out_dt, t_end)
+                if t_end - target < 0.5 * out_dt:
+                    # an output time just before t_end would leave a sliver of a last step, and
+                    # MPS's number-density term scales with 1/dt^2 (a 1e-5 s step after 1e-3 s
+                    # ones puts 145 rho g h on a still tank's floor): that row goes to t_end
+                    target = t_end
                 t0 = time.perf_counter()
                 res = solver.advance(target, 2**62)
                 self.wall += time.perf_counter() - t0

@@ -135,6 +135,25 @@ def test_steps_of_dt_max_fill_each_output_interval_without_round_off_half_steps(
     assert np.allclose(ts["dt"].to_numpy()[1:], dt_max, rtol=1e-6)
 
 
+def test_a_run_ending_just_after_an_output_time_keeps_hydrostatic_wall_pressure_in_its_last_row(tmp_path):
+    # t_end 1e-5 s after an output time: a last step of 1e-5 s after steps of 1e-3 s multiplies
+    # the number-density term (1/dt^2) by 1e4 and read 145 rho g h on the floor. The runner lets
+    # that output time give way to t_end, so the last interval is split into even steps.
+    out_dt, t_end = 0.01, 0.50001
+    r = pcbench.run("hydrostatic", method="mps", out=tmp_path / "still", dp=0.025, tank_length=0.5,
+                    depth=0.25, tank_height=0.3, t_end=t_end, output_dt=out_dt, vtk=False,
+                    threads=THREADS, probes="P:0.25,0@wall")
+    assert r.ok, r.manifest["message"]
+    ts = r.timeseries
+    rgh = 1000.0 * 9.81 * 0.25
+    p_last, dt_last = float(ts["P"].iloc[-1]), float(ts["dt"].iloc[-1])
+    print(f"last row t = {ts['t'].iloc[-1]:.6f} s: dt {dt_last:.3g} s, wall P {p_last / rgh:.3f} rho g h; "
+          f"rows {ts['t'].iloc[-3:].round(6).tolist()}")
+    assert abs(ts["t"].iloc[-1] - t_end) < 1e-9
+    assert dt_last > 0.25 * float(ts["dt"].median())
+    assert abs(p_last / rgh - 1.0) < 0.1
+
+
 @pytest.mark.acceptance
 def test_surface_extrapolation_gives_surface_particles_the_hydrostatic_pressure_of_half_a_spacing(tmp_path):
     # still tank, 20 columns x 10 rows at dp 0.025: the top particle of each column sits dp/2
