@@ -15,12 +15,16 @@ Measured (dp 0.025, 20 s, this commit):
 - SPH-Adami: KE 3e-25 M g h, no crossing; F +0.05 %, P +1.38 % of rho g h (+1.34 % at dp 0.0125):
   the deeper wall layers carry part of the load, so the first layer's pressure overstates it.
 - MPS (defaults: corrected gradient, clip in the velocity correction, hydrostatic dummy ghosts,
-  surface extrapolation): completes the 20 s with no crossing; kinetic energy 6.9e-5 M g h over
-  5-10 s and 3.9e-5 over the last 5 s (the bound is 1e-5); P reads -2.25 % of rho g h (std 0.37 %).
-  Most of it is compression: the number-density term holds the interior n at n0 (mean 1.000)
-  while the particles leave the square lattice for a denser packing of the same n, and the top row
-  sinks 0.1 dp (1.1 % of the column) by 12 s; the top row carries 117 Pa of rho g dp/2 = 123. With the thesis' wall and surface (dummies outside the PPE,
-  P = 0 at surface centres) P reads -6.7 % and the kinetic energy 5.6e-5 over the last 5 s.
+  surface extrapolation, dry walls out of the gradient): completes the 20 s with no crossing;
+  kinetic energy 8.9e-5 M g h over 5-10 s and 1.05e-4 over the last 5 s (the bound is 1e-5); P
+  reads -2.20 % of rho g h (std 0.55 %). The run is chaotic to round-off: with the pressure solve's
+  tolerance at 2e-8 / 5e-9 it reads -1.89 % / -1.76 % (KE 4.4e-5 / 1.0e-4); with the dry walls in
+  the gradient (the thesis) -2.25 / -2.99 / -2.84 % (KE 3.9e-5 / 9.2e-5 / 6.3e-5). The pressure
+  field below the top row is rho0 g deep to 0.3 %, but shifted by -0.22 rho g dp at every depth:
+  the column compresses by 1.1 % (top row 0.16 dp lower by 20 s), and MPS's momentum equation,
+  with rho0 in place of the compressed density, then carries only the compressed column's height.
+  With the thesis' wall and surface (dummies outside the PPE, P = 0 at surface centres) P reads
+  -6.7 % and the kinetic energy 5.6e-5 over the last 5 s.
 """
 import numpy as np
 import pytest
@@ -38,11 +42,13 @@ KE_BOUND = 1e-5     # x M g h
 P_TOL = 0.01
 
 MPS_NOISY = ("measured at dp 0.025: MPS completes 20 s without a wall crossing, but its kinetic energy "
-             "stays at 6.9e-5 M g h over 5-10 s and 3.9e-5 over the last 5 s (bound 1e-5), and its wall "
-             "pressure reads -2.25 % of rho g h: the particles settle into a packing denser than the "
-             "square lattice at the same number density n0 (the top row sinks 0.1 dp). Variants at dp "
-             "0.025: relaxation 0.03 -1.4 % but 6-9e-5 M g h; dt_max 5e-4 -2.0 %, 1.5e-4 M g h; the "
-             "thesis' wall and surface -6.7 %, 5.6e-5 M g h")
+             "stays at 8.9e-5 M g h over 5-10 s and 1.05e-4 over the last 5 s (bound 1e-5), and its wall "
+             "pressure reads -2.20 % of rho g h (-1.76 to -2.20 % over three pressure-solve tolerances): "
+             "the column compresses by 1.1 % (at dp 0.0125 and 0.01 too) and the pressure follows the "
+             "compressed height. The motion starts in the free-surface row, whose Dirichlet particles "
+             "no pressure holds apart: without the collision model every variant tried blows up within "
+             "0.3-1.6 s. Variants at dp 0.025: relaxation 0.03 -1.30 %, 8.9e-5 M g h; dt_max 5e-4 -1.63 %, "
+             "1.3e-4 M g h; the thesis' wall and surface -6.7 %, 5.6e-5 M g h")
 XFAIL_LOAD = {"mps": MPS_NOISY}
 
 

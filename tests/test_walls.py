@@ -249,8 +249,9 @@ def buchner_mps_coarse(tmp_path_factory):
     the window is 0.71 of its mean), so it shows any bias of the time mean: with the pressure stored
     clipped at 0, as the velocity correction uses it, the same run read 1.14 of its balance. It
     steps at dt_max: with the time step's round-off half steps it read 0.944; with them fixed, 0.847
-    with the thesis' dummies and surface and 0.918 with the default hydrostatic ghosts and surface
-    extrapolation."""
+    with the thesis' dummies and surface, 0.918 with the hydrostatic ghosts and surface
+    extrapolation, and 0.921 with the dry wall particles also left out of the gradient (the
+    defaults)."""
     r = pcbench.run("buchner", method="mps", out=tmp_path_factory.mktemp("bu-mps-coarse"), dp=0.02,
                     t_end=5.2 / np.sqrt(G / 0.6), max_density_deviation=0.5, threads=1, vtk=False,
                     snapshot_dt=1.0)
@@ -309,8 +310,8 @@ def test_buchner_mps_wall_load_matches_control_volume_balance_within_10pct(buchn
     assert abs(m["ratio_load"] - 1.0) < 0.10
 
 
-# The dp 0.02 run-up is five particles deep and chaotic to round-off: the same run with the pressure
-# solve's tolerance at 2e-8 / 5e-9 / 1e-8 (the default) reads 0.886 / 0.912 / 0.918 of its balance, so
+# The dp 0.02 run-up is five particles deep and chaotic to round-off: the same run (dry walls still in
+# the gradient) with the pressure solve's tolerance at 2e-8 / 5e-9 / 1e-8 read 0.886 / 0.912 / 0.918 of its balance, so
 # a 10 % bound there would fail on a reordered sum. Its gate is 15 %: the thesis' dummies outside
 # the PPE and P = 0 at surface centres read 0.847 here.
 @pytest.mark.acceptance
@@ -338,8 +339,9 @@ def test_buchner_sph_adami_loses_under_5pct_of_the_released_energy_before_impact
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured at dp 0.01: MPS loses 13.2 % of the released potential "
-                   "energy before the front meets the wall (SPH-Adami 1.6 %; at dp 0.02 MPS 19.1 %, SPH 3.7 %). "
+@pytest.mark.xfail(strict=True, reason="measured at dp 0.01: MPS loses 14.2 % of the released potential "
+                   "energy before the front meets the wall (SPH-Adami 1.6 %; at dp 0.02 MPS 21.5 %, SPH 3.7 %; "
+                   "13.2 and 19.1 % with the dry wall particles in the gradient). "
                    "Before the corrected gradient and the pressure clip it lost 19 % (dp 0.01) and 27 % (dp 0.02). "
                    "The fluid-fluid collision model (a 0.97, b 0.2) is the remaining sink: by t = 0.2 s most "
                    "nearest-neighbour distances are below 0.97 dp in both methods, so it fires on most particles. "
@@ -371,8 +373,9 @@ def test_buchner_mps_wall_load_within_10pct_of_sph_adami(buchner_adami_fine, buc
 @pytest.mark.slow
 def test_hydrostatic_mps_bottom_wall_pressure_within_2pct(tmp_path):
     # MPS pressure is noisy per sample (~20 % of rho g h): averaged over the second of 2 s, after
-    # the start-up oscillation. Measured: -1.67 % with the defaults (hydrostatic dummy ghosts and
-    # surface extrapolation); -2.00 % with dummies outside the PPE and P = 0 at surface centres
+    # the start-up oscillation. Measured: -1.25 % with the defaults (hydrostatic dummy ghosts,
+    # surface extrapolation, dry walls out of the gradient); -1.67 % with the dry walls in the
+    # gradient; -2.00 % with that and dummies outside the PPE and P = 0 at surface centres
     # (the thesis' wall and surface); +2.7 % before the time-step round-off fix, whose half steps
     # stiffened the number-density term.
     r = pcbench.run("hydrostatic", method="mps", out=tmp_path / "mps", dp=0.01, t_end=2.0,

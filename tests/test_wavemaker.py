@@ -10,8 +10,9 @@ Measured (this commit, SPH-Adami): linear flume T 1.5 s, H 0.03 m: H +3.3 % of B
 L +0.9 % of Airy, 5.9 % of the height lost over three wavelengths. With the thesis' h = sqrt(2) dp
 the same flume lost 23.5 % and read L +5.6 %. Reflection: wall 0.90, damping zone 0.012, sponge
 0.145 (the x86-64-v3 build). CIEMito at dp 0.0155: WG1 RMS 7.3 % of H, crests within 36 ms; WG2 RMS 8.9 %, 46 ms.
-MPS (corrected gradient, clipped pressure) at dp 0.03, T 1.5 s: H -2.4 % of Biesel, T 1.509 s
-(the thesis' MPS scheme read -18 %)."""
+MPS (defaults) at dp 0.03, T 1.5 s: H +1.2 % of Biesel, T 1.524 s over two waves; +7.7 % with the
+piston's and end wall's dry particles in the pressure gradient, -11 % with the thesis' wall and
+surface, -18 % with the thesis' whole scheme."""
 from __future__ import annotations
 
 import numpy as np

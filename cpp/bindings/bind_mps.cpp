@@ -29,6 +29,7 @@ void register_mps(py::module_& m) {
       .def_readwrite("preconditioner", &MPSParams::preconditioner)
       .def_readwrite("gradient", &MPSParams::gradient)
       .def_readwrite("gradient_correction", &MPSParams::gradient_correction)
+      .def_readwrite("gradient_dry_walls", &MPSParams::gradient_dry_walls)
       .def_readwrite("clip_negative_pressure", &MPSParams::clip_negative_pressure)
       .def_readwrite("surface_extrapolation", &MPSParams::surface_extrapolation)
       .def_readwrite("dummy_hydrostatic", &MPSParams::dummy_hydrostatic)

@@ -158,7 +158,9 @@ void MPSBase::explicit_step(double dt) {
 // surface_extrapolation: the surface lies dp/2 beyond the particle's centre along its outward
 // normal n (minus the number-density gradient direction), and the pressure there is 0, so
 // P_s = max(0, -n . grad P) dp/2, with grad P the corrected gradient (Khayyer & Gotoh 2011) of the
-// previous step's field (the particle's own previous P_s included) over its non-dummy neighbours.
+// previous step's field (the particle's own previous P_s included) over its non-dummy neighbours
+// (dry wall particles included: leaving them out here too cut the flume's MPS wave height from
+// +1.2 % to -13 % of Biesel's).
 // Where those neighbours do not span both directions (det M <= 1/4) P_s stays 0. Fluid only: a
 // wall particle above the water line keeps 0.
 void MPSBase::surface_pressure() {
@@ -338,8 +340,9 @@ void MPSBase::solve_ppe() {
 // u = u* - dt/rho0 grad P (eq 8 with re_n and P_min_i, the minimum over i and its fluid/wall
 // neighbours, in place of P_i: the gradient then only pushes particles apart); x += u dt.
 // With gradient = cmps the pair term is (P_i + P_j) - (P_min_i + P_min_j) (Khayyer & Gotoh 2008),
-// antisymmetric in i, j. Dummy particles (P = 0 by convention, outside the PPE) are left out of
-// the gradient and P_min. With gradient_correction the sum is multiplied by the particle's
+// antisymmetric in i, j. Dummy particles (P = 0 by convention, outside the PPE) and, unless
+// gradient_dry_walls, dry wall particles (wall particles on the free surface) are left out of the
+// gradient and P_min (in_gradient). With gradient_correction the sum is multiplied by the particle's
 // corrective matrix (Khayyer & Gotoh 2011; mps::corrective_matrix).
 void MPSBase::pressure_update(double dt) {
   const std::size_t n = s_.size();
@@ -355,7 +358,7 @@ void MPSBase::pressure_update(double dt) {
     if (s_.kind[i] != DUMMY && (cmps || s_.kind[i] == FLUID))
       for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
         const std::size_t j = nb_.n_j[k];
-        if (s_.kind[j] != DUMMY) pmin = std::min(pmin, acting_pressure(j));
+        if (in_gradient(j)) pmin = std::min(pmin, acting_pressure(j));
       }
     pmin_[i] = pmin;
     if (correct && s_.kind[i] == FLUID) {
@@ -364,7 +367,7 @@ void MPSBase::pressure_update(double dt) {
       const double xi = s_.x[i], yi = s_.y[i];
       for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
         const std::size_t j = nb_.n_j[k];
-        if (s_.kind[j] == DUMMY) continue;
+        if (!in_gradient(j)) continue;
         const double dx = s_.x[j] - xi, dy = s_.y[j] - yi;
         mxx += nb_.n_ex[k] * dx; mxy += nb_.n_ex[k] * dy; myy += nb_.n_ey[k] * dy;
       }
@@ -379,7 +382,7 @@ void MPSBase::pressure_update(double dt) {
     double gx = 0, gy = 0;
     for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
       const std::size_t j = nb_.n_j[k];
-      if (s_.kind[j] == DUMMY) continue;
+      if (!in_gradient(j)) continue;
       const double pj = acting_pressure(j);
       const double dpj = cmps ? (pi + pj) - (pmin + pmin_[j]) : pj - pmin;
       gx += dpj * nb_.n_ex[k];

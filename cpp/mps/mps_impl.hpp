@@ -145,6 +145,12 @@ class MPSBase : public Solver {
   double acting_pressure(std::size_t i) const {
     return p_.clip_negative_pressure ? std::max(s_.p[i], 0.0) : s_.p[i];
   }
+  /// Whether neighbour j enters the pressure gradient, its corrective matrix and P_min: dummies
+  /// never (outside the PPE); dry wall particles (wall particles on the free surface, whose P = 0
+  /// is a convention, not a pressure) only with gradient_dry_walls.
+  bool in_gradient(std::size_t j) const {
+    return s_.kind[j] != DUMMY && (p_.gradient_dry_walls || s_.kind[j] != WALL || !surface_[j]);
+  }
 
   std::vector<double> n_, ustar_x_, ustar_y_, x0_;
   std::vector<double> p_surface_;         // Dirichlet pressure of each free-surface particle (0 elsewhere)

@@ -46,6 +46,10 @@ PARAMS = ParamSet([
     Param("gradient_correction", True, "-", "multiply the pressure gradient by the inverse of its "
           "moment matrix (corrective matrix, Khayyer & Gotoh 2011): exact for linear pressure also "
           "where the free surface or the dummy layers cut the support", kind=bool, cpp=True),
+    Param("gradient_dry_walls", False, "-", "dry wall particles (wall particles on the free surface, "
+          "P = 0 by convention) enter the pressure gradient, its corrective matrix and P_min (the "
+          "thesis); off: left out, since as P_min their zero pushes wetted particles at the water line "
+          "out of the water", kind=bool, cpp=True),
     Param("clip_negative_pressure", True, "-", "set negative solved pressures to 0 in the velocity "
           "correction (Koshizuka & Oka 1996): the pressure only pushes particles apart; outputs keep "
           "the solved pressure", kind=bool, cpp=True),
