@@ -355,12 +355,12 @@ def test_buchner_mps_loses_under_5pct_of_the_released_energy_before_impact(buchn
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured at dp 0.01 (2 threads): MPS 767 N/m against "
-                   "SPH-Adami 894 N/m, 0.857 (724 with the thesis' dummies outside the PPE and P = 0 at "
-                   "surface centres). Each balances its own momentum (MPS 0.991, SPH 1.011); the balances "
-                   "differ because MPS arrives slower (2.14 against 2.58 m/s) after losing 13.2 % of the "
-                   "released energy (SPH 1.6 %). At dp 0.005 (the workflow's) MPS reads 950 N/m, "
-                   "1.08 of SPH-Adami's 882")
+@pytest.mark.xfail(strict=True, reason="measured at dp 0.01 (2 threads): MPS 754 N/m against "
+                   "SPH-Adami 894 N/m, 0.843 (767 with the dry wall particles in the gradient, 724 with the "
+                   "thesis' dummies outside the PPE and P = 0 at surface centres). Each balances its own "
+                   "momentum (MPS 0.984, SPH 1.011); the balances differ because MPS arrives slower (2.17 "
+                   "against 2.58 m/s) after losing 14.2 % of the released energy (SPH 1.6 %). At dp 0.005 "
+                   "(the workflow's) MPS reads 1008 N/m, 1.14 of SPH-Adami's 882 and 1.20 of its own balance")
 def test_buchner_mps_wall_load_within_10pct_of_sph_adami(buchner_adami_fine, buchner_mps):
     sph, mps = _runup(buchner_adami_fine), _runup(buchner_mps)
     _print_runup("SPH-Adami dp 0.01", sph)
