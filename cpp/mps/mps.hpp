@@ -36,8 +36,9 @@ struct MPSParams {
   /// support is cut by the free surface or the dummy layers.
   bool gradient_correction = true;
   /// Dry wall particles (wall particles flagged as free surface: above the water line, P = 0 by
-  /// convention) in the pressure gradient, its corrective matrix and P_min (the thesis). Default off: as P_min their zero turned the pressure of wetted particles at the
-  /// water line into a push out of the water (0.2 g at a still tank's top corners).
+  /// convention) in the pressure gradient, its corrective matrix and P_min (the thesis). Default
+  /// off: as P_min their zero turned the pressure of wetted particles at the water line into a
+  /// push out of the water (0.2 g at a still tank's top corners).
   bool gradient_dry_walls = false;
   /// Set negative solved pressures to 0 in the velocity correction (Koshizuka & Oka 1996): the
   /// pressure then only pushes, never pulls particles into clusters. The stored (output) pressure
