@@ -199,8 +199,8 @@ class _Session:
     """A case's geometry, solver, diagnostics and run-folder writers, and the output schedule:
     rows at multiples of output_dt (and t_end; a multiple within half an output_dt before t_end
     gives way to t_end, so that no sliver of a step is left), snapshots at the first row at or
-    after each multiple of snapshot_dt (and t_end), checkpoints at the first row at or after each multiple
-    of checkpoint_dt. Indices, not sums, give the schedule, so a resumed run keeps it."""
+    after each multiple of snapshot_dt (and t_end), checkpoints at the first row at or after each
+    multiple of checkpoint_dt. Indices, not sums, give the schedule, so a resumed run keeps it."""
 
     def __init__(self, case: str, method: str, c, m, v: dict):
         self.case, self.method, self.c, self.v = case, method, c, v
