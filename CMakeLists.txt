@@ -29,6 +29,8 @@ pybind11_add_module(_core
   cpp/core/checkpoint.cpp
   cpp/core/solver.cpp
   cpp/sph/wcsph.cpp
+  cpp/sph/wcsph_thesis.cpp
+  cpp/sph/wcsph_modern.cpp
   cpp/mps/mps.cpp
 )
 target_include_directories(_core PRIVATE cpp)

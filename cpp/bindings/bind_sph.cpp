@@ -15,6 +15,11 @@ void register_sph(py::module_& m) {
       .value("dbc", WallTreatment::DBC)
       .value("adami", WallTreatment::Adami);
 
+  py::enum_<DensityDiffusion>(m, "DensityDiffusion")
+      .value("none", DensityDiffusion::None)
+      .value("molteni", DensityDiffusion::MolteniColagrossi)
+      .value("fourtakas", DensityDiffusion::Fourtakas);
+
   py::class_<SPHParams>(m, "SPHParams")
       .def(py::init<>())
       .def_readwrite("dp", &SPHParams::dp).def_readwrite("h", &SPHParams::h)
@@ -23,6 +28,7 @@ void register_sph(py::module_& m) {
       .def_readwrite("gx", &SPHParams::gx).def_readwrite("gy", &SPHParams::gy)
       .def_readwrite("alpha", &SPHParams::alpha).def_readwrite("xsph_eps", &SPHParams::xsph_eps)
       .def_readwrite("delta", &SPHParams::delta).def_readwrite("cfl", &SPHParams::cfl)
+      .def_readwrite("diffusion", &SPHParams::diffusion).def_readwrite("nu", &SPHParams::nu)
       .def_readwrite("shepard_every", &SPHParams::shepard_every)
       .def_readwrite("verlet_reset_every", &SPHParams::verlet_reset_every)
       .def_readwrite("integrator", &SPHParams::integrator)
@@ -33,5 +39,18 @@ void register_sph(py::module_& m) {
       .def_readwrite("domain", &SPHParams::domain);
 
   m.def("make_wcsph", &make_wcsph, py::arg("params"), py::arg("kernel"),
-        "Create a WCSPH solver; the kernel and the XSPH / delta-SPH switches and the wall treatment pick a compiled instance.");
+        "Create a WCSPH solver; the kernel, the pair-term switches and the wall treatment pick a compiled instance.");
+  m.def("sph_variants", [] {
+    py::list out;
+    for (const auto& v : sph_variants()) {
+      py::dict d;
+      d["kernel"] = v.kernel;
+      d["wall"] = v.wall == WallTreatment::Adami ? "adami" : "dbc";
+      d["diffusion"] = py::cast(v.diffusion).attr("name");
+      d["laminar"] = v.laminar;
+      d["xsph"] = v.xsph;
+      out.append(d);
+    }
+    return out;
+  }, "The compiled WCSPH instances: dicts of kernel, wall, diffusion, laminar, xsph.");
 }

@@ -1,34 +1,45 @@
-// The named set of compiled WCSPH instances: 4 kernels x XSPH on/off x delta-SPH on/off x
-// wall treatment (DBC, Adami) = 32 instances.
+// The explicit list of compiled WCSPH instances (wcsph_thesis.cpp, wcsph_modern.cpp) and the
+// factory that picks one by the parameters' switches.
 #include <stdexcept>
 
-#include "sph/wcsph_impl.hpp"
+#include "sph/wcsph.hpp"
+#include "sph/wcsph_variants.hpp"
 
 namespace pcbench {
 
 namespace {
-template <class K, WallTreatment W>
-std::unique_ptr<Solver> pick_options(const SPHParams& p) {
-  const bool xsph = p.xsph_eps != 0.0, delta = p.delta != 0.0;
-  if (xsph && delta) return std::make_unique<WCSPH<K, true, true, W>>(p);
-  if (xsph) return std::make_unique<WCSPH<K, true, false, W>>(p);
-  if (delta) return std::make_unique<WCSPH<K, false, true, W>>(p);
-  return std::make_unique<WCSPH<K, false, false, W>>(p);
-}
-
-template <class K>
-std::unique_ptr<Solver> pick_wall(const SPHParams& p) {
-  if (p.wall == WallTreatment::Adami) return pick_options<K, WallTreatment::Adami>(p);
-  return pick_options<K, WallTreatment::DBC>(p);
+const char* diffusion_name(DensityDiffusion d) {
+  switch (d) {
+    case DensityDiffusion::None: return "none";
+    case DensityDiffusion::MolteniColagrossi: return "molteni";
+    case DensityDiffusion::Fourtakas: return "fourtakas";
+  }
+  return "?";
 }
 }  // namespace
 
+const std::vector<SPHVariant>& sph_variants() {
+  static const std::vector<SPHVariant> list = [] {
+    std::vector<SPHVariant> v;
+    sph::add_thesis_variants(v);
+    sph::add_modern_variants(v);
+    return v;
+  }();
+  return list;
+}
+
 std::unique_ptr<Solver> make_wcsph(const SPHParams& p, const std::string& kernel) {
-  if (kernel == "wendland") return pick_wall<kernels::Wendland>(p);
-  if (kernel == "cubic") return pick_wall<kernels::CubicSpline>(p);
-  if (kernel == "quadratic") return pick_wall<kernels::Quadratic>(p);
-  if (kernel == "gaussian") return pick_wall<kernels::Gaussian>(p);
-  throw std::invalid_argument("unknown SPH kernel '" + kernel + "' (allowed: wendland, cubic, quadratic, gaussian)");
+  bool known = false;
+  for (const char* k : {"wendland", "cubic", "quadratic", "gaussian"}) known |= kernel == k;
+  if (!known) throw std::invalid_argument("unknown SPH kernel '" + kernel + "' (allowed: wendland, cubic, quadratic, gaussian)");
+  const DensityDiffusion diffusion = p.delta != 0.0 ? p.diffusion : DensityDiffusion::None;
+  const bool laminar = p.nu != 0.0, xsph = p.xsph_eps != 0.0;
+  for (const auto& v : sph_variants())
+    if (v.kernel == kernel && v.wall == p.wall && v.diffusion == diffusion && v.laminar == laminar && v.xsph == xsph)
+      return v.make(p);
+  throw std::invalid_argument(std::string("no compiled SPH instance for kernel ") + kernel + ", diffusion " +
+                              diffusion_name(diffusion) + (laminar ? ", laminar viscosity" : "") +
+                              (xsph ? ", XSPH" : "") + " (sph_variants() lists the compiled ones)");
 }
 
 }  // namespace pcbench

@@ -1,10 +1,12 @@
 // Weakly-compressible SPH (thesis ch. 2; SPHysics / DualSPHysics formulation).
-// Compile-time choices: kernel, XSPH, delta-SPH density diffusion, wall treatment (DBC / Adami).
+// Compile-time choices: kernel, the pair terms (density diffusion, viscosity, XSPH; sph/terms.hpp)
+// and the wall treatment (DBC / Adami), from an explicit list of compiled variants (wcsph.cpp).
 // Every other option is a per-step branch outside the pair loop (Shepard filter, wall motion,
 // collision model, probes at output).
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/solver.hpp"
 
@@ -18,6 +20,11 @@ enum class Integrator { Verlet = 0, PredictorCorrector = 1 };
 ///         2012), wall density by the inverse Tait law (eq 60); not integrated in time.
 enum class WallTreatment { DBC = 0, Adami = 1 };
 
+/// Density diffusion formula (sph/terms.hpp); None where delta = 0.
+///  MolteniColagrossi: delta-SPH of Molteni & Colagrossi (2009), the thesis' option;
+///  Fourtakas: the same on the dynamic density, hydrostatic part removed (Fourtakas et al. 2019).
+enum class DensityDiffusion { None = 0, MolteniColagrossi = 1, Fourtakas = 2 };
+
 struct SPHParams {
   double dp = 0.01;
   double h = 0.01414;              ///< smoothing length (thesis Table 1: sqrt(2) dp)
@@ -27,7 +34,9 @@ struct SPHParams {
   double gx = 0.0, gy = -9.81;
   double alpha = 0.1;              ///< Monaghan artificial viscosity (eq 24)
   double xsph_eps = 0.0;           ///< XSPH (eq 26); 0 = off (compiled out)
-  double delta = 0.0;              ///< delta-SPH coefficient (Molteni & Colagrossi 2009); 0 = off
+  double delta = 0.0;              ///< density diffusion coefficient; 0 = off (compiled out)
+  DensityDiffusion diffusion = DensityDiffusion::MolteniColagrossi;  ///< its formula where delta > 0
+  double nu = 0.0;                 ///< laminar kinematic viscosity (Lo & Shao 2002), m^2/s; 0 = off
   double cfl = 0.2;                ///< eq 38
   int shepard_every = 0;           ///< Shepard filter (eq 20) every N steps; 0 = off
   int verlet_reset_every = 40;     ///< Verlet: every M steps a forward step (thesis 2.7.1.2)
@@ -39,7 +48,20 @@ struct SPHParams {
   Box domain;
 };
 
-/// Factory: picks the compiled instance for (kernel, xsph on/off, delta on/off, wall treatment).
+/// One compiled WCSPH instance: what selects it and how to make it.
+struct SPHVariant {
+  std::string kernel;
+  WallTreatment wall;
+  DensityDiffusion diffusion;
+  bool laminar, xsph;
+  std::unique_ptr<Solver> (*make)(const SPHParams&);
+};
+
+/// Every compiled instance (wcsph.cpp lists them).
+const std::vector<SPHVariant>& sph_variants();
+
+/// Factory: the compiled instance for the kernel and the switches of p (delta > 0 with its
+/// diffusion formula, nu > 0, xsph_eps > 0, wall); std::invalid_argument if none is compiled.
 std::unique_ptr<Solver> make_wcsph(const SPHParams& p, const std::string& kernel);
 
 }  // namespace pcbench

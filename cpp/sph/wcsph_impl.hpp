@@ -1,4 +1,4 @@
-// WCSPH step loop; instantiated in wcsph.cpp for each (kernel, XSPH, delta, wall) combination.
+// WCSPH step loop; instantiated for each (kernel, pair terms, wall) in the compiled list (wcsph.cpp).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -8,16 +8,19 @@
 
 #include "core/kernels.hpp"
 #include "probes/interpolate.hpp"
+#include "sph/terms.hpp"
 #include "sph/wcsph.hpp"
 
 namespace pcbench {
 
-template <class K, bool kXSPH, bool kDelta, WallTreatment kWall>
+template <class K, class Terms, WallTreatment kWall>
 class WCSPH final : public Solver {
   static constexpr bool kAdami = kWall == WallTreatment::Adami;
+  static constexpr bool kXSPH = Terms::kXSPH;
+  using PairRecord = typename Terms::Record;
 
  public:
-  explicit WCSPH(const SPHParams& p) : p_(p), k_(p.h) {
+  explicit WCSPH(const SPHParams& p) : p_(p), k_(p.h), terms_(p) {
     domain_ = p.domain;
     cells_.configure(p.domain, p.h, 2);  // cells of h, reach 2: support 2h, 25 h^2 scanned (not 36)
     B_ = p.c0 * p.c0 * p.rho0 / p.gamma;  // eq 29: B = c0^2 rho0 / gamma
@@ -35,8 +38,9 @@ class WCSPH final : public Solver {
     });
   }
 
-  // The fluid's pair force on each wall particle i from its fluid neighbours j, with the terms of
-  // compute_rates (eq 23 pressure, eq 24 viscosity where wall_visc): F_i = -m_i m_j pf r_ij.
+  // The fluid's pair force on each wall particle i from its fluid neighbours j, with the momentum
+  // terms of compute_rates (Terms: pressure eq 23, viscosity where wall_viscosity()):
+  // F_i = m_i m_j (-pf r_ij + lam v_ij).
   std::pair<std::vector<double>, std::vector<double>> wall_pair_forces() override {
     sort_keeping_pressure();
     equation_of_state();
@@ -44,23 +48,28 @@ class WCSPH final : public Solver {
     const std::size_t n = s_.size();
     std::vector<double> fx(n, 0.0), fy(n, 0.0);
     const double h = p_.h, r2max = 4.0 * h * h, eta2 = 0.01 * h * h, r2min = 1e-18 * h * h;
-    const double alpha_h = p_.alpha * h;
-    const bool wall_visc = !kAdami || p_.wall_viscosity;
+    const double visc_on = wall_viscosity() ? 1.0 : 0.0;
+    const Terms& terms = terms_;
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
       if (s_.kind[i] == FLUID) continue;
-      const double xi = s_.x[i], yi = s_.y[i], ri = s_.rho[i], pri = s_.p[i] / (ri * ri);
+      const double xi = s_.x[i], yi = s_.y[i];
+      const PairRecord pi = pair_record(i);
       double sx = 0, sy = 0;
       cells_.for_each_candidate(xi, yi, [&](std::size_t j) {
         if (s_.kind[j] != FLUID) return;
         const double dx = xi - s_.x[j], dy = yi - s_.y[j], r2 = dx * dx + dy * dy;
         if (r2 >= r2max || r2 <= r2min) return;
-        const double rj = s_.rho[j], F = k_.F_any(std::sqrt(r2));
-        const double vdotr = (s_.vx[i] - s_.vx[j]) * dx + (s_.vy[i] - s_.vy[j]) * dy;
-        const double qd = 1.0 / ((r2 + eta2) * (ri + rj));
-        const double pf = momentum_pair_factor(pri + s_.p[j] / (rj * rj), vdotr, s_.cs[i] + s_.cs[j], qd,
-                                               wall_visc ? alpha_h : 0.0) * F * s_.mass[j];
+        const PairRecord pj = pair_record(j);
+        const double F = k_.F_any(std::sqrt(r2));
+        const double dvx = pi.vx - pj.vx, dvy = pi.vy - pj.vy, vdotr = dvx * dx + dvy * dy;
+        const double qd = 1.0 / ((r2 + eta2) * (pi.rho + pj.rho));
+        const double pf = (Terms::pressure(pi, pj) - terms.viscosity.along_r(vdotr, pi.c + pj.c, qd, visc_on)) * F * pj.m;
         sx -= pf * dx; sy -= pf * dy;
+        if constexpr (Terms::kLaminar) {
+          const double lam = terms.viscosity.along_v(r2, F, qd, visc_on) * pj.m;
+          sx += lam * dvx; sy += lam * dvy;
+        }
       });
       fx[i] = s_.mass[i] * sx; fy[i] = s_.mass[i] * sy;
     }
@@ -99,12 +108,17 @@ class WCSPH final : public Solver {
   }
 
  private:
-  // The momentum equation's pair factor, eq 23 + eq 24: P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij (given
-  // as pr_sum = the first two), with Monaghan's Pi_ij = -alpha c_ij mu_ij / rho_ij for v.r < 0
-  // written as -alpha h min(v.r, 0) (c_i + c_j) qd, qd = 1 / ((r^2 + eta^2)(rho_i + rho_j));
-  // visc_alpha_h = alpha h, or 0 where the pair has no viscosity. Symmetric in i, j.
-  static double momentum_pair_factor(double pr_sum, double vdotr, double c_sum, double qd, double visc_alpha_h) {
-    return pr_sum - visc_alpha_h * std::min(vdotr, 0.0) * c_sum * qd;
+  // DBC: the viscous terms act between fluid and wall (classic); Adami: off by default (the
+  // force balance eq 56 has no viscosity; thesis Fig. 29), switchable by wall_viscosity.
+  bool wall_viscosity() const { return !kAdami || p_.wall_viscosity; }
+
+  // The pair record of particle i from the store (what prepare_pair_data caches per stage).
+  PairRecord pair_record(std::size_t i) const {
+    const double inv_r = 1.0 / s_.rho[i];
+    return PairRecord{s_.vx[i], s_.vy[i], s_.rho[i], s_.cs[i], s_.mass[i],
+                      s_.p[i] * inv_r * inv_r,  // P / rho^2 (eq 23)
+                      s_.mass[i] * inv_r,       // V = m / rho
+                      s_.kind[i] == FLUID ? 1.0 : 0.0};
   }
 
   // Tait equation of state (eq 29) and sound speed (eq 30: c = c0 (rho/rho0)^((gamma-1)/2)).
@@ -188,10 +202,10 @@ class WCSPH final : public Solver {
   }
 
   // All pair terms, each pair visited once (half stencil) and applied to both particles:
-  // continuity eq 21, pressure eq 23, viscosity eq 24, XSPH eq 26, delta-SPH. Which terms a pair
-  // carries depends on the kinds: continuity on any pair with a fluid particle (a DBC wall
-  // integrates its density from fluid neighbours only), delta-SPH and XSPH between fluid
-  // particles, viscosity fluid-wall only when wall_visc; wall rates other than DBC continuity
+  // continuity eq 21, pressure eq 23, the viscosity and density diffusion of Terms, XSPH eq 26.
+  // Which terms a pair carries depends on the kinds: continuity on any pair with a fluid particle
+  // (a DBC wall integrates its density from fluid neighbours only), density diffusion and XSPH
+  // between fluid particles, viscosity fluid-wall only when wall_viscosity(); wall rates other than DBC continuity
   // are accumulated but never read (walls do not move by the equations of motion; time_step
   // skips them; Adami walls take P, rho from adami_wall_pressure).
   // Per particle i: pass 1 compacts the true neighbours j > i of the half stencil (branch-free),
@@ -205,7 +219,7 @@ class WCSPH final : public Solver {
     if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads()))
       scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     const double h = p_.h, h2 = h * h, r2max = 4.0 * h2, eta2 = 0.01 * h2, r2min = 1e-18 * h2;
-    const double alpha_h = p_.alpha * h, delta_coef = p_.delta * h * p_.c0, eps = p_.xsph_eps;
+    const double eps = p_.xsph_eps;
     const double* __restrict X = s_.x.data();
     const double* __restrict Y = s_.y.data();
     double* __restrict DRHO = s_.drho.data();
@@ -215,14 +229,13 @@ class WCSPH final : public Solver {
     double* __restrict XSX = s_.xsph_vx.data();
     double* __restrict XSY = s_.xsph_vy.data();
     const PairRecord* __restrict PD = pair_.data();
-    // DBC: the viscous term acts between fluid and wall (classic); Adami: off by default (the
-    // force balance eq 56 has no viscosity; thesis Fig. 29), switchable by wall_viscosity.
-    const bool wall_visc = !kAdami || p_.wall_viscosity;
+    const bool wall_visc = wall_viscosity();
     const K k = k_;
     const int band_rows = cells_.reach(), nrows = cells_.ncy();
     const int nbands = (nrows + band_rows - 1) / band_rows;
 
     auto pair_terms = [&](std::size_t i, NeighbourScratch& nb) {
+      const Terms terms = terms_;  // by value: its constants stay in registers across the stores below
       const PairRecord pi = PD[i];
       const double xi = X[i], yi = Y[i];
       // pass 1: the neighbours j > i inside the support
@@ -267,15 +280,21 @@ class WCSPH final : public Solver {
         // one division for both 1/(r^2 + eta^2) and 1/(rho_i + rho_j)
         const double qd = 1.0 / ((r2 + eta2) * (pi.rho + pj.rho));
         const double inv_d = qd * (pi.rho + pj.rho);
-        const double visc_on = wall_visc ? 1.0 : both_fluid;
-        const double pf = momentum_pair_factor(pi.pr + pj.pr, vdotr, pi.c + pj.c, qd, visc_on * alpha_h) * F;
+        const double visc_on = (!kAdami || wall_visc) ? 1.0 : both_fluid;  // DBC: a constant 1, folded
+        const double pf = (Terms::pressure(pi, pj) - terms.viscosity.along_r(vdotr, pi.c + pj.c, qd, visc_on)) * F;
         axi -= pj.m * pf * dx; ayi -= pj.m * pf * dy;
-        OX[q] = pi.m * pf * dx; OY[q] = pi.m * pf * dy;  // grad_j W_ji = -grad_i W_ij
+        if constexpr (Terms::kLaminar) {  // v_ji = -v_ij
+          const double lam = terms.viscosity.along_v(r2, F, qd, visc_on);
+          axi += pj.m * lam * dvx; ayi += pj.m * lam * dvy;
+          OX[q] = pi.m * pf * dx - pi.m * lam * dvx; OY[q] = pi.m * pf * dy - pi.m * lam * dvy;
+        } else {
+          OX[q] = pi.m * pf * dx; OY[q] = pi.m * pf * dy;  // grad_j W_ji = -grad_i W_ij
+        }
         const double mu = std::fabs(h * vdotr) * inv_d;  // eq 39 (regularised like eq 24)
         mumax = std::max(mumax, mu);
         OM[q] = mu;
-        if constexpr (kDelta) {  // delta-SPH density diffusion (Molteni & Colagrossi 2009)
-          const double d = delta_coef * 2.0 * (pj.rho - pi.rho) * r2 * F * inv_d * both_fluid;
+        if constexpr (Terms::kDiffusion) {
+          const double d = terms.diffusion.pair(pi, pj, dx, dy, r2, F, inv_d) * both_fluid;
           dr_i -= d * pj.vol; dr_j += d * pi.vol;
         }
         dri += dr_i; OD[q] = dr_j;
@@ -323,6 +342,7 @@ class WCSPH final : public Solver {
       if (f > 0) dt_f = std::min(dt_f, std::sqrt(p_.h / f));
     }
     double dt = p_.cfl * std::min(dt_cv, dt_f);
+    if constexpr (Terms::kLaminar) dt = std::min(dt, terms_.viscosity.timestep_limit(p_.h));
     if (!std::isfinite(dt)) dt = p_.cfl * p_.h / p_.c0;
     return dt;
   }
@@ -463,8 +483,7 @@ class WCSPH final : public Solver {
 
   SPHParams p_;
   K k_;
-  /// What the pair loop reads of a neighbour, packed into one 64-byte cache line.
-  struct alignas(64) PairRecord { double vx, vy, rho, c, m, pr, vol, fl; };
+  Terms terms_;
   std::vector<PairRecord> pair_;
   /// Per-thread list of one particle's neighbours (index, r_ij, r^2) and what each j receives
   /// from the pair, grown once, reused.
