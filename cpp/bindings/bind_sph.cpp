@@ -29,6 +29,7 @@ void register_sph(py::module_& m) {
       .def_readwrite("alpha", &SPHParams::alpha).def_readwrite("xsph_eps", &SPHParams::xsph_eps)
       .def_readwrite("delta", &SPHParams::delta).def_readwrite("cfl", &SPHParams::cfl)
       .def_readwrite("diffusion", &SPHParams::diffusion).def_readwrite("nu", &SPHParams::nu)
+      .def_readwrite("shifting", &SPHParams::shifting)
       .def_readwrite("shepard_every", &SPHParams::shepard_every)
       .def_readwrite("verlet_reset_every", &SPHParams::verlet_reset_every)
       .def_readwrite("integrator", &SPHParams::integrator)

@@ -37,6 +37,7 @@ struct SPHParams {
   double delta = 0.0;              ///< density diffusion coefficient; 0 = off (compiled out)
   DensityDiffusion diffusion = DensityDiffusion::MolteniColagrossi;  ///< its formula where delta > 0
   double nu = 0.0;                 ///< laminar kinematic viscosity (Lo & Shao 2002), m^2/s; 0 = off
+  double shifting = 0.0;           ///< particle shifting coefficient A (sph/shifting.hpp); 0 = off
   double cfl = 0.2;                ///< eq 38
   int shepard_every = 0;           ///< Shepard filter (eq 20) every N steps; 0 = off
   int verlet_reset_every = 40;     ///< Verlet: every M steps a forward step (thesis 2.7.1.2)

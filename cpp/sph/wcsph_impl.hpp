@@ -8,6 +8,7 @@
 
 #include "core/kernels.hpp"
 #include "probes/interpolate.hpp"
+#include "sph/shifting.hpp"
 #include "sph/terms.hpp"
 #include "sph/wcsph.hpp"
 
@@ -27,6 +28,7 @@ class WCSPH final : public Solver {
     dp_ = p.dp;
     rho0_ = p.rho0;
     max_density_deviation_ = p.max_density_deviation;
+    if (p.shifting > 0.0) add_regulariser(std::make_shared<sph::ParticleShifting<K>>(k_, p.h, p.shifting));
   }
 
   std::vector<double> interpolate_pressure(const std::vector<double>& px,

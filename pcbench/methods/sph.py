@@ -26,8 +26,18 @@ PARAMS = ParamSet([
           low_open=True, cpp=True),
     Param("verlet_reset_every", 40, "steps", "Verlet: forward step every M steps", kind=int, low=1, cpp=True),
     Param("xsph_eps", 0.0, "-", "XSPH coefficient (eq 26); 0 compiles the term out", low=0.0, high=1.0, cpp=True),
-    Param("delta", 0.0, "-", "delta-SPH density diffusion coefficient (Molteni & Colagrossi 2009); "
-          "0 compiles it out, 0.1 is usual", low=0.0, high=1.0, cpp=True),
+    Param("delta", 0.0, "-", "density diffusion coefficient delta (formula: `diffusion`); 0 compiles "
+          "it out, 0.1 is usual", low=0.0, high=1.0, cpp=True),
+    Param("diffusion", "molteni", "-", "density diffusion formula where delta > 0: molteni = "
+          "delta-SPH of Molteni & Colagrossi (2009) eq 8, the thesis' option; fourtakas = the same "
+          "on the dynamic density, the hydrostatic part removed (Fourtakas et al. 2019 eq 11-12)",
+          kind=str, choices=("molteni", "fourtakas"), cpp=True),
+    Param("nu", 0.0, "m^2/s", "laminar kinematic viscosity (Lo & Shao 2002 eq 9, Morris et al. 1997), "
+          "beside the artificial alpha (set alpha 0 for laminar alone); 1e-6 is water; 0 compiles "
+          "it out", low=0.0, high=1.0, cpp=True),
+    Param("shifting", 0.0, "-", "particle shifting coefficient A (Lind et al. 2012 eq 9-11, D = A h |v| dt "
+          "of Skillen et al. 2013; tangential only at the free surface); 0 = off, 2 is usual",
+          low=0.0, high=10.0, cpp=True),
     Param("shepard_every", 0, "steps", "Shepard density filter (eq 20) every N steps; 0 = off",
           kind=int, low=0, cpp=True),
     Param("gamma", 7.0, "-", "Tait exponent (eq 29)", low=1.0, high=10.0, cpp=True),
@@ -49,12 +59,56 @@ def validate_parameters(values: dict) -> None:
     kernel support 2h of a fluid particle dp/2 from a wall face must lie inside the wall layers
     (centres at dp/2, 3dp/2, ... behind the face), i.e. wall_layers >= 2 h / dp; fewer truncate
     the kernel at the wall, so the wall under-supports the fluid next to it."""
+    check_compiled(values)
     layers = values.get("wall_layers")
     need = int(np.ceil(2.0 * values["h_factor"] - 1e-9))
     if layers is not None and layers < need:
         raise ParameterError("wall_layers", f"{layers} layer(s) do not cover the kernel support 2h = "
                              f"{2 * values['h_factor']:.3g} dp of the fluid next to a wall; allowed: "
                              f"wall_layers >= {need} for SPH with h_factor {values['h_factor']:g}")
+
+
+def compiled_variants() -> list[dict]:
+    """The compiled WCSPH instances (kernel, wall, diffusion, laminar, xsph), [] for a core that
+    predates the list (it then decides itself)."""
+    fn = getattr(_core, "sph_variants", None)
+    return list(fn()) if fn else []
+
+
+def variant_of(values: dict) -> dict:
+    """The compiled-instance key that resolved parameters select."""
+    return {"kernel": values["kernel"], "wall": values["wall"],
+            "diffusion": values["diffusion"] if values["delta"] > 0 else "none",
+            "laminar": values["nu"] > 0, "xsph": values["xsph_eps"] > 0}
+
+
+def check_compiled(values: dict) -> None:
+    """A combination of kernel, wall and pair terms outside the compiled list is a ParameterError
+    naming the compiled combinations nearest to it (fewest switches changed)."""
+    variants = compiled_variants()
+    if not variants:
+        return
+    want = variant_of(values)
+    if want in variants:
+        return
+    def distance(v):
+        return sum(v[k] != want[k] for k in want)
+    best = min(distance(v) for v in variants)
+    def setting(k, value):
+        if k == "laminar":
+            return "nu > 0" if value else "nu = 0"
+        if k == "xsph":
+            return "xsph_eps > 0" if value else "xsph_eps = 0"
+        if k == "diffusion" and value == "none":
+            return "delta = 0"
+        return f"{k}={value}"
+    near = [", ".join(setting(k, v[k]) for k in want if v[k] != want[k])
+            for v in variants if distance(v) == best]
+    field = "nu" if want["laminar"] else "diffusion" if want["diffusion"] == "fourtakas" else "kernel"
+    raise ParameterError(field, f"no compiled SPH instance for kernel {want['kernel']}, wall {want['wall']}, "
+                         f"diffusion {want['diffusion']}, laminar {want['laminar']}, xsph {want['xsph']}; "
+                         f"nearest compiled: change {' | '.join(sorted(set(near)))} "
+                         "(the list is in cpp/sph/wcsph_thesis.cpp and wcsph_modern.cpp)")
 
 
 def build_solver(values: dict, geom) -> "_core.Solver":
