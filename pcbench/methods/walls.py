@@ -25,7 +25,8 @@ def wall_groups_with_collision(values: dict, geom) -> list:
 
 def attach_case(solver, values: dict, geom, rho) -> "_core.Solver":
     """Add the case's wall groups and step modifiers to a new solver and set its particles (at
-    rest, density `rho`, mass rho0 dp^2). Returns the solver."""
+    rest unless the case gives geom.extra["initial_velocity"] = (vx, vy), density `rho`, mass
+    rho0 dp^2). Returns the solver."""
     import numpy as np
 
     for g in wall_groups_with_collision(values, geom):
@@ -34,6 +35,7 @@ def attach_case(solver, values: dict, geom, rho) -> "_core.Solver":
         solver.add_step_modifier(zone)
     solver.set_parts_out_max(values["parts_out_max"])
     n = len(geom.x)
-    solver.set_particles(geom.x, geom.y, np.zeros(n), np.zeros(n), np.asarray(rho, float),
+    vx, vy = geom.extra.get("initial_velocity", (np.zeros(n), np.zeros(n)))
+    solver.set_particles(geom.x, geom.y, np.asarray(vx, float), np.asarray(vy, float), np.asarray(rho, float),
                          np.full(n, values["rho0"] * values["dp"] ** 2), geom.kind, geom.group)
     return solver
