@@ -68,6 +68,31 @@ def param_strategy(p):
 
 
 GEOMETRY = {"column_width", "column_height", "tank_length", "tank_height", "depth"}
+# SPH's compile-time switches: drawn together, as one of the compiled instances (else almost every
+# draw would be a combination outside the list, one ParameterError over and over)
+SPH_SWITCHES = ("kernel", "wall", "delta", "diffusion", "nu", "xsph_eps", "scheme")
+
+
+@st.composite
+def sph_switches(draw, pset):
+    """With probability 1/3 a compiled SPH instance with drawn strengths (delta, nu, xsph_eps in
+    their ranges), 1/12 any combination (mostly not compiled: its ParameterError), else defaults."""
+    from pcbench.methods.sph import compiled_variants
+
+    pick = draw(st.integers(0, 11))
+    if pick >= 5:
+        return {}
+    if pick == 4:
+        return {n: draw(param_strategy(pset[n])) for n in SPH_SWITCHES if n in pset and n != "scheme"}
+    v = draw(st.sampled_from(compiled_variants()))
+    out = {"kernel": v["kernel"], "wall": v["wall"]}
+    if v["diffusion"] != "none":
+        out.update(diffusion=v["diffusion"], delta=draw(st.floats(1e-3, 1.0)))
+    if v["laminar"]:
+        out.update(nu=draw(st.floats(1e-7, 1e-2)))
+    if v["xsph"]:
+        out.update(xsph_eps=draw(st.floats(1e-3, 1.0)))
+    return out
 
 
 @st.composite
@@ -75,14 +100,19 @@ def params_strategy(draw, case: str, method: str):
     """dp and t_end always drawn (never the costly defaults); each other parameter drawn with
     probability 1/3 (else the default, so that draws are not all rejected by a cross-field check);
     snapshot_dt a multiple of output_dt (0.95 ... 5: sometimes too small, a ParameterError);
-    geometry as fractions of the tank (0.1 ... 1.05: sometimes too large)."""
+    geometry as fractions of the tank (0.1 ... 1.05: sometimes too large); SPH's compile-time
+    switches together (sph_switches)."""
     pset = get_case(case).param_set(get_method(method).PARAMS, method)
     out = {}
     for p in pset.params:
         if p.name in SKIP or p.name in GEOMETRY or p.name in ("output_dt", "snapshot_dt"):
             continue
+        if method == "sph" and p.name in SPH_SWITCHES:
+            continue
         if p.name in ("dp", "t_end") or draw(st.integers(0, 2)) == 0:
             out[p.name] = draw(param_strategy(p))
+    if method == "sph":
+        out.update(draw(sph_switches(pset)))
     out["output_dt"] = draw(param_strategy(pset["output_dt"]))
     out["snapshot_dt"] = out["output_dt"] * draw(st.floats(0.95, 5.0))
     out["wall_layers"] = draw(st.integers(3, 5) if method == "mps" else st.integers(2, 6))

@@ -1,0 +1,125 @@
+"""Low-dissipation SPH ingredients beside the thesis' scheme: what each term does, measured.
+
+- Standing-wave decay (case standing_wave: h 0.2 m, kh 1, a = 1 % h, dp 0.01 = h/20, Adami
+  free-slip walls, c0 15 m/s, 8.25 s; one thread). The effective viscosity nu_eff from the decay
+  of the kinetic-energy peaks. Measured (this commit):
+  - thesis scheme (alpha 0.1): nu_eff 2.84e-3 m^2/s, 1.07x the artificial viscosity's own
+    alpha h c0 / 8 = 2.65e-3 (2838x water); at dp 0.02 / 0.005 (4 s) it reads 3.7e-3 / 3.5e-3
+    where alpha h c0 / 8 gives 5.3e-3 / 1.3e-3: past dp 0.01 another sink, not alpha, dominates.
+  - low-dissipation set (alpha 0, laminar nu 1e-6, Fourtakas delta 0.1, shifting A 2): nu_eff
+    3.1e-4 (308x water), 9.2x below the thesis scheme but 60x above the 5x-water target. Without
+    shifting the same set turns noisy after 5 s (kinetic-energy peaks grow: nu_eff reads -537x).
+    In still water (a = 1e-7 m) this set's kinetic energy rises from 9e-6 J to 3e-4 J within
+    2.5 s: motion a still tank should not have, the noise floor that limits the decay reading.
+  - the period (twice the spacing of the kinetic-energy peaks) is 6.3 % short of the linear
+    theory's 1.030 s with either scheme at dp 0.02, 0.01 and 0.005 (0.965 s from the surface at
+    the left wall): not a resolution effect; MPS reads 3.3 % off. Printed, not gated.
+- Fourtakas diffusion in the still tank (the hydrostatic case's 1 x 0.5 m water, dp 0.02, 3 s,
+  Adami walls): the mid-bottom wall pressure error is 1.82 % with Fourtakas,
+  7.33 % with Molteni-Colagrossi, 1.85 % without diffusion; kinetic energy 6.2e-9 / 3.4e-7 /
+  9.9e-8 M g h. With DBC walls both diffusions spoil the wall pressure (11.4 % / 20.5 % against
+  1.8 % without): DBC wall particles take no part in the diffusion, so the fluid next to them
+  diffuses towards a one-sided sum.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from pcbench.cases import get_case
+from pcbench.params import ParameterError
+from pcbench.runner import resolve
+
+from conftest import require_ok, run_case
+
+LOW_DISSIPATION = {"alpha": 0.0, "nu": 1e-6, "delta": 0.1, "diffusion": "fourtakas", "shifting": 2.0}
+WAVE = {"dp": 0.01, "t_end": 8.25}
+
+
+@pytest.fixture(scope="module")
+def low_dissipation_wave(tmp_path_factory):
+    """The low-dissipation set on the standing wave, run once for the gate and its strict xfail."""
+    return require_ok(run_case("standing_wave", tmp_path_factory.mktemp("wave") / "w", **LOW_DISSIPATION, **WAVE))
+
+
+def wave_metrics(r):
+    return get_case("standing_wave").error_metrics(r.manifest["parameters"], r.timeseries, r.manifest)
+
+
+@pytest.mark.acceptance
+def test_standing_wave_decay_of_the_thesis_scheme_matches_its_artificial_viscosity_alpha_h_c0_over_8(tmp_path):
+    """Measured 1.07 (nu_eff 2.84e-3 m^2/s against 2.65e-3); gate |ratio - 1| <= 0.105 (1.5x)."""
+    r = require_ok(run_case("standing_wave", tmp_path / "w", alpha=0.1, **WAVE))
+    v = r.manifest["parameters"]
+    m = wave_metrics(r)
+    nu_alpha = v["alpha"] * v["h_factor"] * v["dp"] * v["c0"] / 8.0
+    ratio = m["viscosity_over_water"] * 1e-6 / nu_alpha
+    print(f"thesis scheme: nu_eff {m['viscosity_over_water']:.1f}x water, alpha h c0/8 = {nu_alpha:.3e}, "
+          f"ratio {ratio:.3f}, period error {m['period_error']:.4f}")
+    assert abs(ratio - 1.0) <= 0.105
+
+
+@pytest.mark.acceptance
+def test_low_dissipation_set_reads_a_tenth_of_the_thesis_numerical_viscosity_on_the_standing_wave(low_dissipation_wave):
+    """Measured 308x water against the thesis scheme's 2838x (ratio 9.2); gates: at most 462x water
+    (1.5x the measured) and at least 6x below the thesis scheme's alpha h c0 / 8."""
+    m = wave_metrics(low_dissipation_wave)
+    v = resolve("standing_wave", "sph", alpha=0.1, **WAVE)[2]
+    thesis = 0.1 * v["h_factor"] * v["dp"] * v["c0"] / 8.0 / 1e-6
+    print(f"low-dissipation set: nu_eff {m['viscosity_over_water']:.1f}x water (thesis alpha h c0/8: "
+          f"{thesis:.0f}x), period error {m['period_error']:.4f}")
+    assert 0.0 < m["viscosity_over_water"] <= 462.0
+    assert m["viscosity_over_water"] * 6.0 <= thesis
+
+
+@pytest.mark.acceptance
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="308x water measured: the still-water noise floor of the set (module docstring) "
+                          "limits it; the mission asks at most 5x at 20 particles per depth")
+def test_low_dissipation_set_numerical_viscosity_at_most_5x_water_at_20_particles_per_depth(low_dissipation_wave):
+    assert wave_metrics(low_dissipation_wave)["viscosity_over_water"] <= 5.0
+
+
+@pytest.mark.acceptance
+def test_fourtakas_diffusion_keeps_the_hydrostatic_wall_pressure_that_molteni_colagrossi_diffuses(tmp_path):
+    """Still tank (1 x 0.5 m, dp 0.02, 3 s, Adami). Measured error 1.82 % (Fourtakas) and 7.33 %
+    (Molteni-Colagrossi); gates: Fourtakas within 2.73 % (1.5x), Molteni at least 2x Fourtakas
+    (the term must differ: with the hydrostatic part kept the two would read alike)."""
+    c = get_case("hydrostatic")
+    err = {}
+    for d in ("fourtakas", "molteni"):
+        r = require_ok(run_case("hydrostatic", tmp_path / d, dp=0.02, t_end=3.0, wall="adami", delta=0.1,
+                                diffusion=d))
+        err[d] = c.error_metrics(r.manifest["parameters"], r.timeseries, r.manifest)
+    print({d: {k: f"{x:.3g}" for k, x in e.items()} for d, e in err.items()})
+    assert err["fourtakas"]["wall_pressure_error"] <= 0.0273
+    assert err["molteni"]["wall_pressure_error"] >= 2.0 * err["fourtakas"]["wall_pressure_error"]
+
+
+def test_standing_wave_starts_with_the_linear_velocity_field_and_no_divergence():
+    """The initial field is the linear standing wave's: u = 0 at both walls, v largest at the walls'
+    surface, discretely divergence-free (central differences on the lattice to second order)."""
+    c = get_case("standing_wave")
+    v = resolve("standing_wave", "sph", dp=0.01)[2]
+    g = c.build(v)
+    vx, vy = g.extra["initial_velocity"]
+    n = c.geometry_numbers(v)
+    fl = g.kind == 0
+    a, w, k, h = v["amplitude"], n["omega"], n["k"], n["depth"]
+    top = fl & (g.y > h - v["dp"])
+    assert np.max(np.abs(vy[top])) == pytest.approx(a * w * math.sinh(k * (h - 0.5 * v["dp"])) / math.sinh(k * h)
+                                                    * math.cos(k * 0.5 * v["dp"]), rel=1e-12)
+    nx, ny = round(n["length"] / v["dp"]), round(h / v["dp"])
+    U = vx[fl].reshape(ny, nx)
+    V = vy[fl].reshape(ny, nx)
+    div = (U[1:-1, 2:] - U[1:-1, :-2] + V[2:, 1:-1] - V[:-2, 1:-1]) / (2 * v["dp"])
+    assert np.max(np.abs(div)) <= 0.01 * a * w * k   # each term alone is of order a w k
+    assert n["period"] == pytest.approx(2 * math.pi / math.sqrt(9.81 * k * math.tanh(k * h)), rel=1e-12)
+
+
+def test_sph_combination_outside_the_compiled_list_is_a_parameter_error_naming_the_nearest():
+    with pytest.raises(ParameterError, match=r"parameter 'nu'.*no compiled SPH instance.*diffusion=fourtakas"):
+        resolve("dambreak", "sph", nu=1e-6)                     # laminar is compiled with Fourtakas only
+    with pytest.raises(ParameterError, match=r"kernel=wendland|kernel=cubic"):
+        resolve("dambreak", "sph", kernel="gaussian", delta=0.1, diffusion="fourtakas")
+    resolve("dambreak", "sph", kernel="cubic", delta=0.1, diffusion="fourtakas", nu=1e-6)  # compiled
