@@ -69,6 +69,8 @@ def resolve(case: str, method: str = "sph", **params) -> tuple:
     m = get_method(method)
     pset = c.param_set(m.PARAMS, method)
     values = pset.resolve(params, context=f"case '{case}' with method '{method}'")
+    if hasattr(m, "apply_scheme"):   # a method's preset of terms (SPH: scheme=low_dissipation)
+        m.apply_scheme(values, params)
     if values.get("c0_factor", 0.0) > 0.0:  # c0 from the scene's velocity scale (Mach 1 / c0_factor)
         if "c0" in params:
             raise ParameterError("c0_factor", f"{values['c0_factor']:g} and c0 = {values['c0']:g} m/s are both set; "

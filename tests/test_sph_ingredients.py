@@ -30,7 +30,7 @@ from pcbench.cases import get_case
 from pcbench.params import ParameterError
 from pcbench.runner import resolve
 
-from conftest import require_ok, run_case
+from conftest import G, RHO, STILL_TANK, require_ok, run_case
 
 LOW_DISSIPATION = {"alpha": 0.0, "nu": 1e-6, "delta": 0.1, "diffusion": "fourtakas", "shifting": 2.0}
 WAVE = {"dp": 0.01, "t_end": 8.25}
@@ -123,3 +123,46 @@ def test_sph_combination_outside_the_compiled_list_is_a_parameter_error_naming_t
     with pytest.raises(ParameterError, match=r"kernel=wendland|kernel=cubic"):
         resolve("dambreak", "sph", kernel="gaussian", delta=0.1, diffusion="fourtakas")
     resolve("dambreak", "sph", kernel="cubic", delta=0.1, diffusion="fourtakas", nu=1e-6)  # compiled
+
+
+def test_scheme_low_dissipation_sets_the_documented_terms_and_yields_to_what_the_run_sets():
+    v = resolve("sloshing", "sph", scheme="low_dissipation")[2]
+    assert {k: v[k] for k in LOW_DISSIPATION} == LOW_DISSIPATION   # the set the README and docstring state
+    v = resolve("sloshing", "sph", scheme="low_dissipation", alpha=0.02, shifting=0)[2]
+    assert (v["alpha"], v["shifting"], v["nu"]) == (0.02, 0.0, 1e-6)
+    assert resolve("sloshing", "sph")[2]["alpha"] == 0.1             # thesis: the case's own setting
+
+
+@pytest.fixture(scope="module")
+def low_dissipation_still_tank(tmp_path_factory):
+    """The coarse still tank (0.5 x 0.25 m, dp 0.025, 20 s, Adami) under the low-dissipation set."""
+    return require_ok(run_case("hydrostatic", tmp_path_factory.mktemp("still") / "s", **STILL_TANK, dp=0.025,
+                               t_end=20.0, output_dt=0.01, wall="adami", probes="F:0.25,0@force",
+                               **LOW_DISSIPATION))
+
+
+def still_tank_readings(r):
+    ts = r.timeseries
+    late = ts["t"] >= 15.0
+    mgh = RHO * r.manifest["particles"]["fluid"] * 0.025 ** 2 * G * STILL_TANK["depth"]
+    ke = float(ts["kinetic_energy"][late].max()) / mgh
+    load = float(ts["F"][late].mean()) / (RHO * G * STILL_TANK["depth"]) - 1.0
+    print(f"low-dissipation still tank: KE max last 5 s {ke:.3g} M g h, wall load {100 * load:+.3f} % of rho g h")
+    return ke, load
+
+
+@pytest.mark.acceptance
+def test_low_dissipation_still_tank_wall_load_within_1pct_and_kinetic_energy_within_1p5x_measured(low_dissipation_still_tank):
+    """Measured: wall load +0.023 % of rho g h, KE 1.48e-6 M g h over the last 5 s (thesis terms
+    with Adami walls: 3e-25): gates 1 % (the mission's) and 2.2e-6 (1.5x)."""
+    ke, load = still_tank_readings(low_dissipation_still_tank)
+    assert abs(load) <= 0.01
+    assert ke <= 2.2e-6
+
+
+@pytest.mark.acceptance
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="1.48e-6 M g h measured: the set's still water is not at rest (its noise floor)")
+def test_low_dissipation_still_tank_kinetic_energy_below_1e_6_mgh(low_dissipation_still_tank):
+    ke, _ = still_tank_readings(low_dissipation_still_tank)
+    assert ke <= 1e-6

@@ -9,7 +9,17 @@ from .. import _core
 from ..params import Param, ParameterError, ParamSet, fill_core_params
 from .walls import attach_case
 
+# The low-dissipation set: Fourtakas density diffusion, laminar viscosity of water in place of the
+# artificial one, particle shifting (what `scheme=low_dissipation` sets where the user does not).
+SCHEMES = {
+    "thesis": {},
+    "low_dissipation": {"alpha": 0.0, "nu": 1.0e-6, "delta": 0.1, "diffusion": "fourtakas", "shifting": 2.0},
+}
+
 PARAMS = ParamSet([
+    Param("scheme", "thesis", "-", "preset of pair terms: thesis = the parameters as they stand (the "
+          "reproduction); low_dissipation = " + ", ".join(f"{k} {v}" for k, v in SCHEMES["low_dissipation"].items())
+          + " wherever the run does not set them itself", kind=str, choices=tuple(SCHEMES)),
     Param("c0", 85.0, "m/s", "reference speed of sound (eq 29)", low=0.0, low_open=True, cpp=True),
     Param("c0_factor", 0.0, "-", "c0 = c0_factor U, U the case's characteristic velocity (sqrt(g H) of "
           "a dam-break column, sqrt(g h) of a flume or a still tank, the larger of sqrt(g h) and the "
@@ -66,6 +76,14 @@ def validate_parameters(values: dict) -> None:
         raise ParameterError("wall_layers", f"{layers} layer(s) do not cover the kernel support 2h = "
                              f"{2 * values['h_factor']:.3g} dp of the fluid next to a wall; allowed: "
                              f"wall_layers >= {need} for SPH with h_factor {values['h_factor']:g}")
+
+
+def apply_scheme(values: dict, given: dict) -> None:
+    """Fill the `scheme` preset into resolved `values`, except the parameters in `given` (what the
+    run set explicitly). Runs in runner.resolve before every other check."""
+    for name, value in SCHEMES[values["scheme"]].items():
+        if name not in given:
+            values[name] = value
 
 
 def compiled_variants() -> list[dict]:

@@ -115,6 +115,8 @@ studies:
       sloshing: {case: sloshing, methods: [sph, mps], dp: [0.01, 0.005, 0.0025], grid: {c0_factor: [10, 20, 46]}}
       faltinsen: {case: sloshing_faltinsen, methods: [sph, mps], dp: [0.04, 0.02, 0.01], grid: {c0_factor: [10, 20, 40]}}
       spheric10: {case: sloshing_spheric10, methods: [sph, mps], dp: [0.012, 0.006, 0.003], grid: {c0_factor: [10, 20, 40]}}
+      standing_wave: {case: standing_wave, methods: [sph, mps], dp: [0.02, 0.01, 0.005],
+                      grid: {scheme: [thesis, low_dissipation], c0_factor: [10, 20, 40]}}
       flume: {case: wavemaker, methods: [sph, mps], dp: [0.04, 0.02, 0.01],
               set: {depth: 0.3, flume_length: 3.0, period: 1.5, wave_height: 0.03, ramp_periods: 1,
                     end: damping, t_end: 10.0, probes: "G1:1.2,0.3@eta"},
