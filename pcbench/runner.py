@@ -107,16 +107,34 @@ def git_commit() -> str:
     return commit if re.fullmatch(r"[0-9a-f]{40}", commit) else "unknown"
 
 
-def fluid_diagnostics(state: dict, rho0: float, g: float = 9.81) -> dict:
+def fluid_diagnostics(state: dict, rho0: float, g: float = 9.81, dp: float | None = None) -> dict:
     """Largest density error, kinetic and potential energy (m g y, from y = 0) of the fluid in
-    the domain (per unit width): their sum against its start is the energy the scheme dissipated."""
+    the domain (per unit width): their sum against its start is the energy the scheme dissipated.
+    With dp, the particle order too: nn_p10 and nn_min, the tenth percentile and the least of the
+    fluid particles' nearest-fluid-neighbour distances, in dp (1 on the starting lattice; a
+    clumping distribution falls below it while the mean density still reads rho0)."""
     fl = state["kind"] == 0
     rho = state["rho"][fl]
     v2 = state["vx"][fl] ** 2 + state["vy"][fl] ** 2
     m = state["mass"][fl]
-    return {"max_density_error": float(np.max(np.abs(rho / rho0 - 1.0))) if rho.size else 0.0,
-            "kinetic_energy": float(0.5 * np.sum(m * v2)),
-            "potential_energy": float(g * np.sum(m * state["y"][fl]))}
+    out = {"max_density_error": float(np.max(np.abs(rho / rho0 - 1.0))) if rho.size else 0.0,
+           "kinetic_energy": float(0.5 * np.sum(m * v2)),
+           "potential_energy": float(g * np.sum(m * state["y"][fl]))}
+    if dp is not None:
+        nn = nearest_neighbour_distances(state["x"][fl], state["y"][fl])
+        out["nn_p10"] = float(np.percentile(nn, 10)) / dp if nn.size else float("nan")
+        out["nn_min"] = float(nn.min()) / dp if nn.size else float("nan")
+    return out
+
+
+def nearest_neighbour_distances(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Each point's distance to its nearest other point (empty for fewer than two points)."""
+    if x.size < 2:
+        return np.empty(0)
+    from scipy.spatial import cKDTree
+
+    d, _ = cKDTree(np.column_stack([x, y])).query(np.column_stack([x, y]), k=2)
+    return d[:, 1]
 
 
 # ---- the run folder ---------------------------------------------------------------------------
@@ -244,7 +262,7 @@ class _Session:
         state = solver.state()
         row = {"t": t, "dt": solver.last_dt, "step": solver.step_count}
         row.update(self.c.diagnostics(v, self.geom, state))
-        row.update(fluid_diagnostics(state, v["rho0"], v["g"]))
+        row.update(fluid_diagnostics(state, v["rho0"], v["g"], v["dp"]))
         row.update(self.walldiag.evaluate(state, group_frame(solver, self.geom, self.geom.frame_group)))
         row["collisions"] = solver.collision_count
         for g, group in enumerate(self.geom.wall_groups):  # the collision model's share of the wall load

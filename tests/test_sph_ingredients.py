@@ -46,10 +46,15 @@ def wave_metrics(r):
     return get_case("standing_wave").error_metrics(r.manifest["parameters"], r.timeseries, r.manifest)
 
 
+@pytest.fixture(scope="module")
+def thesis_wave(tmp_path_factory):
+    return require_ok(run_case("standing_wave", tmp_path_factory.mktemp("wave") / "t", alpha=0.1, **WAVE))
+
+
 @pytest.mark.acceptance
-def test_standing_wave_decay_of_the_thesis_scheme_matches_its_artificial_viscosity_alpha_h_c0_over_8(tmp_path):
+def test_standing_wave_decay_of_the_thesis_scheme_matches_its_artificial_viscosity_alpha_h_c0_over_8(thesis_wave):
     """Measured 1.07 (nu_eff 2.84e-3 m^2/s against 2.65e-3); gate |ratio - 1| <= 0.105 (1.5x)."""
-    r = require_ok(run_case("standing_wave", tmp_path / "w", alpha=0.1, **WAVE))
+    r = thesis_wave
     v = r.manifest["parameters"]
     m = wave_metrics(r)
     nu_alpha = v["alpha"] * v["h_factor"] * v["dp"] * v["c0"] / 8.0
@@ -166,3 +171,17 @@ def test_low_dissipation_still_tank_wall_load_within_1pct_and_kinetic_energy_wit
 def test_low_dissipation_still_tank_kinetic_energy_below_1e_6_mgh(low_dissipation_still_tank):
     ke, _ = still_tank_readings(low_dissipation_still_tank)
     assert ke <= 1e-6
+
+
+@pytest.mark.parametrize("scheme", ["thesis", "low_dissipation"])
+def test_particle_order_diagnostics_read_1_dp_on_the_starting_lattice_and_stay_ordered(scheme, thesis_wave,
+                                                                                       low_dissipation_wave):
+    """nn_p10 and nn_min (nearest-neighbour distance, in dp) are exactly 1 at t = 0 (the lattice).
+    Through the standing wave (8 s) the least nn_p10 / nn_min measured 0.985 / 0.954 (thesis) and
+    0.950 / 0.714 (low dissipation); gates 0.9 / 0.6. The mission's long-run bounds (0.7 / 0.3
+    after 5e5 steps of a forced shallow tank) are a workflow-length run, not gated here."""
+    ts = (thesis_wave if scheme == "thesis" else low_dissipation_wave).timeseries
+    assert ts["nn_p10"].iloc[0] == pytest.approx(1.0, abs=1e-9)
+    assert ts["nn_min"].iloc[0] == pytest.approx(1.0, abs=1e-9)
+    print(f"{scheme}: nn_p10 min {ts['nn_p10'].min():.3f}, nn_min min {ts['nn_min'].min():.3f} (dp)")
+    assert ts["nn_p10"].min() >= 0.9 and ts["nn_min"].min() >= 0.6
