@@ -14,6 +14,13 @@ nu = alpha h c0 / 8 (2D, Monaghan 2005), predicts what the thesis scheme reads.
 
 Defaults: h = 0.2 m, kh = 1 (L = 0.628 m, T = 1.03 s), amplitude 1 % of h, dp = h / 20, 8
 periods, c0 = 15 m/s (10 sqrt(g h)).
+
+Measured with SPH (thesis scheme, Adami walls): the period runs short of the linear theory's, by
+6.6 / 6.2 / 3.6 % at kh 0.5 / 1 / 2, alike at dp 0.02, 0.01 and 0.005 and without wall tension.
+The surface at the walls lags the wave: a cos(k x) fit of the surface away from the walls gives
++0.64 mm at the wall where the column next to it reads +0.30 mm as the water rises, and -0.70
+where it reads -0.88 as it falls (t = 3 and 3.5 s), the mark of a contact line held at the wall,
+which stiffens the mode. MPS reads the period 3 % off.
 """
 from __future__ import annotations
 
