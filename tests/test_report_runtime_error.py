@@ -37,3 +37,21 @@ def test_runtime_against_error_measures_each_run_against_the_most_resolved_one(t
     assert any("c0 = 60 m/s, dp = 0.02 m" in n for n in sec.notes)
     assert any("c0 30, dp 0.04: unstable" in n and "density error" in n for n in sec.notes)
     assert (tmp_path / "wavemaker_runtime_error.png").exists()
+
+
+def test_runtime_error_report_draws_one_line_per_method_and_scheme(tmp_path):
+    """A grid over scheme=thesis,low_dissipation (still tank, dp 0.05, 0.3 s): the report's table
+    has a row for SPH (thesis terms) and one for SPH low_dissipation, each from its own runs, and
+    the speed-up of both against the case's own setting (the thesis scheme's baseline point)."""
+    from pcbench.bench import run_accuracy
+    from pcbench.report.runtime_error import runtime_error
+
+    folder = tmp_path / "results" / "runtime_error" / "still"
+    run_accuracy("hydrostatic", dps=[0.05], methods=["sph"], grid={"scheme": ["thesis", "low_dissipation"]},
+                 threads=1, json_path=folder / "accuracy.json", extra={"t_end": 0.3, "vtk": False},
+                 out_dir=folder / "runs", echo=lambda *a: None)
+    (tmp_path / "report").mkdir()
+    sec = runtime_error(tmp_path / "results", tmp_path / "report")
+    rows = {row[1]: row for row in sec.tables[0].rows}
+    assert set(rows) == {"SPH", "SPH low_dissipation"}, rows
+    assert all(row[7] != "" for row in rows.values())

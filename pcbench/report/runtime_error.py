@@ -40,7 +40,8 @@ def grid_points(folder: Path) -> list[dict]:
         m, v = r.manifest, r.manifest["parameters"]
         c = get_case(m["case"])
         metrics = c.error_metrics(v, r.timeseries, m) if r.ok else {}
-        out.append({"label": row["label"], "method": m["method"], "baseline": bool(row.get("baseline")),
+        out.append({"label": row["label"], "method": m["method"], "scheme": v.get("scheme") or "",
+                    "baseline": bool(row.get("baseline")),
                     "dp": v["dp"], "c0": v.get("c0"), "wall": v.get("wall", ""), "case": m["case"],
                     "wall_seconds": m["wall_seconds_step_loop"], "status": m["status"],
                     "message": m.get("message") or "", "metrics": metrics, "run": r})
@@ -89,8 +90,10 @@ def runtime_error(results: Path, report: Path) -> Section | None:
         c = get_case(case)
         metric = c.primary_metric
         fig, ax = plt.subplots(figsize=(7.0, 4.6))
-        for method in sorted({p["method"] for p in pts}):
-            mine = [p for p in pts if p["method"] == method and p["status"] == "completed"]
+        for method, scheme in sorted({(p["method"], p["scheme"]) for p in pts}):
+            # one line per method and scheme of pair terms (SPH: thesis, low_dissipation)
+            name = method.upper() + (f" {scheme}" if scheme not in ("", "thesis") else "")
+            mine = [p for p in pts if p["method"] == method and p["scheme"] == scheme and p["status"] == "completed"]
             cost = [p["wall_seconds"] for p in mine]
             err = [float(p["metrics"].get(metric, math.nan)) for p in mine]
             ok = [i for i in range(len(mine)) if math.isfinite(err[i]) and err[i] > 0 and cost[i] > 0]
@@ -98,21 +101,22 @@ def runtime_error(results: Path, report: Path) -> Section | None:
                 continue
             mk = MARKERS.get(method, "^")
             sc = ax.scatter([cost[i] for i in ok], [100 * err[i] for i in ok], marker=mk, alpha=0.6,
-                            label=f"{method.upper()} points")
+                            label=f"{name} points")
             colour = sc.get_facecolor()[0]
             front = pareto_front(cost, err)
             ax.plot([cost[i] for i in front], [100 * err[i] for i in front], "-", color=colour,
-                    label=f"{method.upper()} front")
+                    label=f"{name} front")
             for i in ok:
                 ax.annotate(_point_label(mine[i]), (cost[i], 100 * err[i]), fontsize=6, alpha=0.8,
                             xytext=(3, 3), textcoords="offset points")
-            thesis = _thesis_point(pts, case, method)
-            if thesis is not None and math.isfinite(thesis["metrics"].get(metric, math.nan)):
+            thesis = _thesis_point(pts, case, method)   # the case's own setting: the speed-up's reference
+            if (thesis is not None and thesis["scheme"] == scheme
+                    and math.isfinite(thesis["metrics"].get(metric, math.nan))):
                 ax.scatter([thesis["wall_seconds"]], [100 * thesis["metrics"][metric]], marker="*", s=160,
                            color=colour, edgecolor="k", zorder=5, label=f"{method.upper()} case setting")
             k = cheapest_within(cost, err, rel=CHEAPEST_REL)
             speed = (thesis["wall_seconds"] / cost[k]) if thesis is not None and cost[k] > 0 else math.nan
-            summary.append([folder.name, method.upper(), len(front), mine[k]["label"], f"{cost[k]:.2f}",
+            summary.append([folder.name, name, len(front), mine[k]["label"], f"{cost[k]:.2f}",
                             f"{100 * err[k]:.2f}",
                             "" if thesis is None else f"{thesis['label']} ({thesis['wall_seconds']:.2f} s, "
                                                       f"{100 * thesis['metrics'].get(metric, math.nan):.2f} %)",
