@@ -26,7 +26,8 @@ class ParticleShifting final : public Regulariser {
   ParticleShifting(const K& kernel, double h, double A) : k_(kernel), h_(h), A_(A) {}
   const char* name() const override { return "shifting"; }
   std::size_t heap_bytes() const override {
-    return (gx_.capacity() + gy_.capacity() + sx_.capacity() + sy_.capacity() + div_.capacity()) * sizeof(double) +
+    return (gx_.capacity() + gy_.capacity() + sx_.capacity() + sy_.capacity() + div_.capacity() + vol_.capacity()) *
+               sizeof(double) +
            surface_.capacity() + near_.capacity();
   }
 
@@ -34,7 +35,7 @@ class ParticleShifting final : public Regulariser {
     ParticleStore& s = c.s;
     const std::size_t n = s.size();
     gx_.assign(n, 0.0); gy_.assign(n, 0.0); sx_.assign(n, 0.0); sy_.assign(n, 0.0);
-    surface_.assign(n, 0);
+    surface_.resize(n);
     const double r2max = 4.0 * h_ * h_, inv_wdp = 1.0 / k_.W(c.dp), R = 0.2;
     // pass 1: grad C (with the tensile term) and div r, each pair once (half stencil) and applied
     // to both particles: t_ij V F r_ij is antisymmetric, V F r^2 symmetric. Threads take bands
@@ -44,12 +45,15 @@ class ParticleShifting final : public Regulariser {
     const double* __restrict Y = s.y.data();
     std::vector<double>& div = div_;
     div.assign(n, 0.0);
+    vol_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) vol_[i] = s.mass[i] / s.rho[i];  // V = m / rho, once a step
     const int band_rows = c.cells.reach(), nrows = c.cells.ncy();
     const int nbands = (nrows + band_rows - 1) / band_rows;
     const double r2min = 1e-18 * h_ * h_;
     auto pair_sums = [&](std::size_t i) {
       const bool fi = s.kind[i] == FLUID;
-      const double xi = X[i], yi = Y[i], vi = s.mass[i] / s.rho[i];
+      const double xi = X[i], yi = Y[i], vi = vol_[i];
       double gx = 0, gy = 0, dv = 0;
       c.cells.for_each_half_row_range(i, [&](std::size_t b, std::size_t e) {
         for (std::size_t j = b; j < e; ++j) {
@@ -57,7 +61,7 @@ class ParticleShifting final : public Regulariser {
           if (r2 >= r2max || r2 <= r2min) continue;
           const bool fj = s.kind[j] == FLUID;
           if (!fi && !fj) continue;
-          const double r = std::sqrt(r2), F = k_.F(r), vj = s.mass[j] / s.rho[j];
+          const double r = std::sqrt(r2), F = k_.F(r), vj = vol_[j];
           const double q = k_.W(r) * inv_wdp, q2 = q * q, t = 1.0 + R * q2 * q2;
           gx += t * vj * F * dx; gy += t * vj * F * dy; dv -= vj * F * r2;
           if (fj) { gx_[j] -= t * vi * F * dx; gy_[j] -= t * vi * F * dy; div[j] -= vi * F * r2; }
@@ -120,7 +124,7 @@ class ParticleShifting final : public Regulariser {
  private:
   K k_;
   double h_, A_;
-  std::vector<double> gx_, gy_, sx_, sy_, div_;
+  std::vector<double> gx_, gy_, sx_, sy_, div_, vol_;
   std::vector<std::uint8_t> surface_, near_;
 };
 

@@ -72,13 +72,10 @@ struct ArtificialViscosity {
 /// (2002) eq 9 (Morris et al. 1997 in the SPH-consistent form of DualSPHysics):
 ///   a_i += sum_j m_j 4 nu (r_ij . grad_i W_ij) / ((rho_i + rho_j)(r^2 + eta^2)) v_ij,
 /// returned as the scalar along v_ij, 4 nu r^2 F qd (F < 0: it damps v_ij). Time-step bound 0.125 h^2 / nu (Morris 1997).
-struct LaminarViscosity {
+struct LaminarViscosity : ArtificialViscosity {
   static constexpr bool kLaminar = true;
-  double alpha_h, nu4, nu;
-  explicit LaminarViscosity(const SPHParams& p) : alpha_h(p.alpha * p.h), nu4(4.0 * p.nu), nu(p.nu) {}
-  double along_r(double vdotr, double c_sum, double qd, double on) const {
-    return on * alpha_h * std::min(vdotr, 0.0) * c_sum * qd;
-  }
+  double nu4, nu;
+  explicit LaminarViscosity(const SPHParams& p) : ArtificialViscosity(p), nu4(4.0 * p.nu), nu(p.nu) {}
   double along_v(double r2, double F, double qd, double on) const { return on * nu4 * r2 * F * qd; }
   double timestep_limit(double h) const { return nu > 0.0 ? 0.125 * h * h / nu : 1e300; }
 };

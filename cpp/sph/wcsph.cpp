@@ -29,9 +29,6 @@ const std::vector<SPHVariant>& sph_variants() {
 }
 
 std::unique_ptr<Solver> make_wcsph(const SPHParams& p, const std::string& kernel) {
-  bool known = false;
-  for (const char* k : {"wendland", "cubic", "quadratic", "gaussian"}) known |= kernel == k;
-  if (!known) throw std::invalid_argument("unknown SPH kernel '" + kernel + "' (allowed: wendland, cubic, quadratic, gaussian)");
   const DensityDiffusion diffusion = p.delta != 0.0 ? p.diffusion : DensityDiffusion::None;
   const bool laminar = p.nu != 0.0, xsph = p.xsph_eps != 0.0;
   for (const auto& v : sph_variants())

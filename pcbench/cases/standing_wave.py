@@ -28,7 +28,7 @@ import math
 
 import numpy as np
 
-from ..params import Param
+from ..params import Param, ParameterError
 from .base import Case, Geometry, water_block_in_tank
 
 WATER_NU = 1.0e-6  # m^2/s, water at 20 C: the yardstick of the effective viscosity
@@ -51,7 +51,6 @@ class StandingWave(Case):
     primary_metric = "viscosity_over_water"
 
     def validate(self, v: dict) -> None:
-        from ..params import ParameterError
         if v["depth"] < 4 * v["dp"]:
             raise ParameterError("dp", f"dp = {v['dp']} m leaves fewer than 4 particles over the depth "
                                  f"{v['depth']} m; allowed: dp <= depth / 4")
@@ -97,14 +96,14 @@ class StandingWave(Case):
     def error_metrics(self, v: dict, ts, manifest: dict) -> dict:
         """viscosity_over_water: nu_eff / 1e-6 m^2/s, nu_eff from the decay of the kinetic-energy
         peaks (module docstring), skipping the first period (the start's acoustic transient);
-        excess_viscosity: (nu_eff - nu) / 1e-6, what the scheme adds to the laminar nu it was given
-        (0 when none: the thesis scheme's is all numerical); period_error: the period between
+        excess_viscosity: (nu_eff - nu) / 1e-6, what the scheme adds to the physical nu it was given
+        (SPH's laminar nu, 0 unless set: the thesis scheme's is all numerical; MPS's nu of eq 27); period_error: the period between
         kinetic-energy peaks (two a period) over the linear theory's, minus 1, in magnitude. NaN with fewer
         than four peaks after the first period."""
         n = self.geometry_numbers(v)
         t, ke = np.asarray(ts["t"], float), np.asarray(ts["kinetic_energy"], float)
         nu_eff, period = kinetic_energy_decay(t, ke, n["k"], n["period"])
-        nu_set = float(v.get("nu", 0.0) or 0.0) if manifest.get("method") == "sph" else 0.0
+        nu_set = float(v.get("nu", 0.0))   # the physical viscosity the run was given (SPH laminar, MPS eq 27)
         return {"viscosity_over_water": nu_eff / WATER_NU,
                 "excess_viscosity": (nu_eff - nu_set) / WATER_NU,
                 "period_error": abs(period / n["period"] - 1.0)}
