@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from . import __version__, _core
+from .analysis.energy import STAGES as ENERGY_STAGES  # stages the core books outside the pair terms
 from .analysis.walls import WallDiagnostics
 from .cases import get_case
 from .cases.geometry import DUMMY, WALL
@@ -124,6 +125,23 @@ def fluid_diagnostics(state: dict, rho0: float, g: float = 9.81, dp: float | Non
         nn = nearest_neighbour_distances(state["x"][fl], state["y"][fl])
         out["nn_p10"] = float(np.percentile(nn, 10)) / dp if nn.size else float("nan")
         out["nn_min"] = float(nn.min()) / dp if nn.size else float("nan")
+    return out
+
+
+def energy_budget_columns(budget: dict) -> dict:
+    """Timeseries columns of the core's energy budget (J per unit width, cumulative since t = 0):
+    energy_wall_work, the work of moving walls on the fluid; energy_<stage>, what each stage of
+    ENERGY_STAGES changed the fluid's mechanical energy (KE + PE) by (negative: took away);
+    energy_scheme_loss, what the pair terms and the time integration lost,
+    E(0) + the work and changes above - E(t). So E(t) = E(0) + energy_wall_work +
+    sum energy_<stage> - energy_scheme_loss holds on every row."""
+    out = {"energy_wall_work": float(budget.get("wall_work", 0.0))}
+    for name in ENERGY_STAGES:
+        out[f"energy_{name}"] = float(budget.get(name, 0.0))
+    other = set(budget) - set(ENERGY_STAGES) - {"wall_work", "scheme_loss"}
+    if other:
+        raise RuntimeError(f"energy budget: stage(s) {sorted(other)} have no column; add them to ENERGY_STAGES")
+    out["energy_scheme_loss"] = float(budget.get("scheme_loss", 0.0))
     return out
 
 
@@ -265,6 +283,7 @@ class _Session:
         row.update(fluid_diagnostics(state, v["rho0"], v["g"], v["dp"]))
         row.update(self.walldiag.evaluate(state, group_frame(solver, self.geom, self.geom.frame_group)))
         row["collisions"] = solver.collision_count
+        row.update(energy_budget_columns(solver.energy_budget()))
         for g, group in enumerate(self.geom.wall_groups):  # the collision model's share of the wall load
             jx, jy = solver.collision_impulse(g)
             row[f"collision_impulse_x_{group.name}"], row[f"collision_impulse_y_{group.name}"] = jx, jy

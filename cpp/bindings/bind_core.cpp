@@ -185,6 +185,9 @@ void register_core(py::module_& m) {
       .def_property_readonly("collision_count", &Solver::collision_count)
       .def("collision_impulse", &Solver::collision_impulse, py::arg("group"),
            "Cumulative impulse (x, y) the collision model took from the fluid into wall group `group`.")
+      .def("energy_budget", &Solver::energy_budget,
+           "Cumulative change of the fluid's mechanical energy (J per unit width) by each end-of-step "
+           "stage, by name, and 'wall_work', the work of moving walls on the fluid, since t = 0.")
       .def_property_readonly("num_particles", [](const Solver& s) { return s.store().size(); })
       .def("timers", [](Solver& s) { return s.timers().seconds; })
       .def("store_bytes", [](const Solver& s) { return s.store().heap_bytes(); },

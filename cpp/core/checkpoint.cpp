@@ -68,6 +68,10 @@ Solver::StateMap Solver::checkpoint() const {
   state["out_id"] = to_doubles(out_.id);
   state["out_x"] = out_.x; state["out_y"] = out_.y; state["out_vx"] = out_.vx; state["out_vy"] = out_.vy;
   state["out_rho"] = out_.rho; state["out_mass"] = out_.mass; state["out_t"] = out_.t;
+  // the energy budget's accumulators, so that a resumed run's budget continues
+  for (const auto& [name, e] : energy_exchange_) state["energy_" + name] = {e};
+  state["wall_work"] = {wall_work_};
+  state["energy_start"] = {energy_start_};
   method_checkpoint(state);
   return state;
 }
@@ -148,6 +152,11 @@ void Solver::restore(const StateMap& state) {
   }
   t_ = t;
   dt_ = dt;
+  energy_exchange_.clear();  // absent in checkpoints written before the energy budget: zero
+  for (const auto& [key, v] : state)
+    if (key.rfind("energy_", 0) == 0 && key != "energy_start" && v.size() == 1) energy_exchange_[key.substr(7)] = v[0];
+  if (state.count("energy_start") && state.at("energy_start").size() == 1) energy_start_ = state.at("energy_start")[0];
+  wall_work_ = state.count("wall_work") && state.at("wall_work").size() == 1 ? state.at("wall_work")[0] : 0.0;
   step_ = static_cast<std::int64_t>(step);
   // the impulse is a diagnostic: absent from older checkpoints, restarted from zero then
   const auto imp = state.find("collision_impulse");

@@ -32,10 +32,13 @@ void Solver::set_particles(std::vector<double> x, std::vector<double> y, std::ve
   n_fluid_created_ = 0;
   for (std::size_t i = 0; i < n; ++i) n_fluid_created_ += s_.kind[i] == FLUID;
   out_ = RemovedParticles{};
+  energy_exchange_.clear();
+  wall_work_ = 0;
   collision_->reset_impulse(groups_.size());
   s_.resize_rates();
   group_kin_.assign(groups_.size(), RigidKinematics{});
   apply_wall_motion(t_);  // wall velocities at the start (a motion may start moving)
+  energy_start_ = fluid_mechanical_energy();
   release_unused_arrays();
 }
 
@@ -66,13 +69,13 @@ void Solver::end_step(double dt) {
     RegulariserContext ctx{s_, cells_, groups_, dp_, dt};
     for (auto& r : regularisers_) {
       ScopedPhase ph(timers_, r->name());
-      r->apply(ctx);
+      booked_stage(r->name(), [&] { r->apply(ctx); });
     }
   }
   after_wall_motion(dt);
   for (auto& m : modifiers_) {
     ScopedPhase ph(timers_, m->name());
-    m->apply(s_, t_, dt);
+    booked_stage(m->name(), [&] { m->apply(s_, t_, dt); });
   }
 }
 
@@ -160,6 +163,8 @@ StepStatus Solver::remove_left_particles(double rho0, double max_dev) {
     if (domain_.contains(s_.x[i], s_.y[i]) && std::fabs(s_.rho[i] / rho0 - 1.0) <= max_dev) continue;
     keep[i] = 0;
     last = i;
+    energy_exchange_["parts_out"] -= s_.mass[i] * (0.5 * (s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i]) -
+                                                   gx_ * s_.x[i] - gy_ * s_.y[i]);
     out_.id.push_back(s_.id[i]);
     out_.x.push_back(s_.x[i]); out_.y.push_back(s_.y[i]);
     out_.vx.push_back(s_.vx[i]); out_.vy.push_back(s_.vy[i]);

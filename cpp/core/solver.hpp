@@ -163,6 +163,23 @@ class Solver {
     return {imp[k], imp[k + 1]};
   }
 
+  /// Energy budget of the fluid (J per unit width, cumulative since t = 0): what each end-of-step
+  /// stage (regulariser, step modifier, by its timer name; the method's own stages, e.g. MPS
+  /// "shifting"; "parts_out" for removed particles) changed the fluid's mechanical energy
+  /// E = sum m (v^2 / 2 - g . r) by, and "wall_work", the work of moving walls on the fluid
+  /// (the rate sum over fluid-wall pairs of the force on the fluid times the wall velocity, eq 23
+  /// and the viscous term for SPH, eq 8 and eq 10 for MPS). E(t) - E(0) minus their sum is what
+  /// the pair terms and the time integration dissipated (or stored as compression in WCSPH):
+  /// "scheme_loss" = E(0) + wall work + the stages' changes - E(t), positive for a loss.
+  std::map<std::string, double> energy_budget() const {
+    std::map<std::string, double> b = energy_exchange_;
+    double booked = wall_work_;
+    for (const auto& [name, e] : energy_exchange_) booked += e;
+    b["wall_work"] = wall_work_;
+    b["scheme_loss"] = energy_start_ + booked - fluid_mechanical_energy();
+    return b;
+  }
+
   /// Checkpoint and resume (core/checkpoint.cpp). `checkpoint` returns every persistent array of
   /// the store in store order (x, y, vx, vy, rho, mass, x_ref, y_ref, vx_old, vy_old, rho_old, p,
   /// kind, group, id; x_ref, y_ref empty without moving walls), the scalars t, dt, step,
@@ -213,6 +230,24 @@ class Solver {
     const PointMotion pm = point_motion(groups_[g].motion, group_kin_[g], s_.x_ref[i], s_.y_ref[i]);
     ax = pm.ax; ay = pm.ay;
   }
+  /// Mechanical energy of the fluid in the store, sum m (v^2 / 2 - g . r) (zero height at y = 0).
+  double fluid_mechanical_energy() const {
+    const std::size_t n = s_.size();
+    double e = 0;
+#pragma omp parallel for schedule(static) reduction(+ : e)
+    for (std::size_t i = 0; i < n; ++i)
+      if (s_.kind[i] == FLUID)
+        e += s_.mass[i] * (0.5 * (s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i]) - gx_ * s_.x[i] - gy_ * s_.y[i]);
+    return e;
+  }
+  /// Run a stage that changes the fluid's velocities or positions outside the pair terms and book
+  /// its change of mechanical energy under `name` in the energy budget.
+  template <class F>
+  void booked_stage(const char* name, F&& stage) {
+    const double e0 = fluid_mechanical_energy();
+    stage();
+    energy_exchange_[name] += fluid_mechanical_energy() - e0;
+  }
   /// Sort the store by cell for queries between steps, keeping each particle's pressure with it
   /// (pressure is not a persistent array: MPS warm-starts its solve from it).
   void sort_keeping_pressure();
@@ -237,6 +272,10 @@ class Solver {
   double max_density_deviation_ = std::numeric_limits<double>::infinity();  ///< state check on fluid density
   std::int64_t step_ = 0;
   bool has_moving_walls_ = false;
+  double gx_ = 0.0, gy_ = -9.81;             ///< gravity, set by the method (energy budget)
+  std::map<std::string, double> energy_exchange_;  ///< energy budget by stage (energy_budget)
+  double wall_work_ = 0;                     ///< work of moving walls on the fluid since t = 0
+  double energy_start_ = 0;                  ///< the fluid's mechanical energy at t = 0
   /// the collision model (eq 35): always held for its count and impulse, applied only once
   /// registered (some wall group, or the fluid, has collision_a > 0)
   std::shared_ptr<CollisionModel> collision_ = std::make_shared<CollisionModel>();

@@ -14,6 +14,7 @@ MPSBase::MPSBase(const MPSParams& p) : p_(p) {
   domain_ = p.domain;
   cells_.configure(p.domain, std::max(p.re_n, p.re_lap));  // one cell list for both radii
   dp_ = p.dp;
+  gx_ = p.gx; gy_ = p.gy;
   rho0_ = p.rho0;  // MPS keeps rho = rho0: no density check (max_density_deviation_ stays infinite)
   use_fluid_collisions(p.collision_a, p.collision_b);  // eq 35 between fluid particles
 }
@@ -63,11 +64,11 @@ bool MPSBase::step(double t_target) {
   }
   if (p_.ds_distance > 0) {
     ScopedPhase ph(timers_, "stabilisation");
-    dynamic_stabilisation(dt);
+    booked_stage("stabilisation", [&] { dynamic_stabilisation(dt); });
   }
   if (p_.shifting > 0) {
     ScopedPhase ph(timers_, "shifting");
-    shift_particles(dt);
+    booked_stage("shifting", [&] { shift_particles(dt); });
   }
   end_step(dt);  // wall motion, collision model (eq 35, fluid-fluid and wall), step modifiers
   const bool ok = last_resid_ <= p_.ppe_tol;
@@ -140,20 +141,25 @@ void MPSBase::explicit_step(double dt) {
   const double c = laplacian_constant(p_.nu);
   const double wall_dvx = p_.dummy_hydrostatic ? dt * p_.gx : 0.0;
   const double wall_dvy = p_.dummy_hydrostatic ? dt * p_.gy : 0.0;
-#pragma omp parallel for schedule(static)
+  const bool book = has_moving_walls_;
+  double work = 0;  // energy budget: the moving walls' viscous work on the fluid
+#pragma omp parallel for schedule(static) reduction(+ : work)
   for (std::size_t i = 0; i < n; ++i) {
     if (s_.kind[i] != FLUID) { ustar_x_[i] = s_.vx[i] + wall_dvx; ustar_y_[i] = s_.vy[i] + wall_dvy; continue; }
     const double vxi = s_.vx[i], vyi = s_.vy[i];
-    double lx = 0, ly = 0;
+    double lx = 0, ly = 0, wv = 0;
     for (std::int64_t k = nb_.lap_start[i]; k < nb_.lap_start[i + 1]; ++k) {
       const std::size_t j = nb_.lap_j[k];
       const double w = nb_.lap_w[k];
       lx += (s_.vx[j] - vxi) * w;
       ly += (s_.vy[j] - vyi) * w;
+      if (book && s_.kind[j] != FLUID) wv += ((s_.vx[j] - vxi) * s_.vx[j] + (s_.vy[j] - vyi) * s_.vy[j]) * w;
     }
     ustar_x_[i] = vxi + dt * (c * lx + p_.gx);
     ustar_y_[i] = vyi + dt * (c * ly + p_.gy);
+    work += s_.mass[i] * dt * c * wv;
   }
+  wall_work_ += work;
 }
 
 // Dirichlet pressure of the free-surface particles. Default P = 0 (thesis 2.7.2). With
@@ -386,14 +392,28 @@ void MPSBase::pressure_update(double dt) {
       cxx_[i] = cm[0]; cxy_[i] = cm[1]; cyy_[i] = cm[2];
     }
   }
-#pragma omp parallel for schedule(static)
+  const bool book = has_moving_walls_;
+  double work = 0;  // energy budget: the moving walls' pressure work on the fluid
+#pragma omp parallel for schedule(static) reduction(+ : work)
   for (std::size_t i = 0; i < n; ++i) {
     if (s_.kind[i] != FLUID) continue;
     const double pmin = pmin_[i], pi = cmps ? acting_pressure(i) : 0.0;
-    auto g = gradient_sum(i, admit, [&](std::size_t j) {
+    auto diff = [&](std::size_t j) {
       const double pj = acting_pressure(j);
       return cmps ? (pi + pj) - (pmin + pmin_[j]) : pj - pmin;
-    });
+    };
+    auto g = gradient_sum(i, admit, diff);
+    if (book) {  // sum over wall j of the velocity change from j, (-c C g_j), times m_i v_j
+      double wv = 0;
+      for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
+        const std::size_t j = nb_.n_j[k];
+        if (s_.kind[j] == FLUID || !admit(j)) continue;
+        double ux = s_.vx[j], uy = s_.vy[j];
+        if (correct) { const auto cu = corrected({cxx_[i], cxy_[i], cyy_[i]}, {ux, uy}); ux = cu[0]; uy = cu[1]; }
+        wv += diff(j) * (nb_.n_ex[k] * ux + nb_.n_ey[k] * uy);  // C symmetric: (C g_j) . v = g_j . (C v)
+      }
+      work -= s_.mass[i] * c * wv;
+    }
     if (correct) g = corrected({cxx_[i], cxy_[i], cyy_[i]}, g);
     const double vx = ustar_x_[i] - c * g[0], vy = ustar_y_[i] - c * g[1];
     s_.vx[i] = vx;
@@ -401,6 +421,7 @@ void MPSBase::pressure_update(double dt) {
     s_.x[i] += vx * dt;
     s_.y[i] += vy * dt;
   }
+  wall_work_ += work;
 }
 
 // Particle shifting (Lind et al. 2012; in MPS form as in Jandaghian et al. 2021): dr_i = -D grad C_i,

@@ -28,6 +28,7 @@ class WCSPH final : public Solver {
     dp_ = p.dp;
     rho0_ = p.rho0;
     max_density_deviation_ = p.max_density_deviation;
+    gx_ = p.gx; gy_ = p.gy;
     if (p.shifting > 0.0) add_regulariser(std::make_shared<sph::ParticleShifting<K>>(k_, p.h, p.shifting));
   }
 
@@ -49,35 +50,58 @@ class WCSPH final : public Solver {
     if constexpr (kAdami) adami_wall_pressure();
     const std::size_t n = s_.size();
     std::vector<double> fx(n, 0.0), fy(n, 0.0);
-    const double h = p_.h, r2max = 4.0 * h * h, eta2 = 0.01 * h * h, r2min = 1e-18 * h * h;
-    const double visc_on = wall_viscosity() ? 1.0 : 0.0;
-    const Terms& terms = terms_;
 #pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (s_.kind[i] == FLUID) continue;
-      const double xi = s_.x[i], yi = s_.y[i];
-      const PairRecord pi = pair_record(i);
-      double sx = 0, sy = 0;
-      cells_.for_each_candidate(xi, yi, [&](std::size_t j) {
-        if (s_.kind[j] != FLUID) return;
-        const double dx = xi - s_.x[j], dy = yi - s_.y[j], r2 = dx * dx + dy * dy;
-        if (r2 >= r2max || r2 <= r2min) return;
-        const PairRecord pj = pair_record(j);
-        const double F = k_.F_any(std::sqrt(r2));
-        const double dvx = pi.vx - pj.vx, dvy = pi.vy - pj.vy, vdotr = dvx * dx + dvy * dy;
-        const double qd = 1.0 / ((r2 + eta2) * (pi.rho + pj.rho));
-        const double pf = (Terms::pressure(pi, pj) - terms.viscosity.along_r(vdotr, pi.c + pj.c, qd, visc_on)) * F * pj.m;
-        sx -= pf * dx; sy -= pf * dy;
-        if constexpr (Terms::kLaminar) {
-          const double lam = terms.viscosity.along_v(r2, F, qd, visc_on) * pj.m;
-          sx += lam * dvx; sy += lam * dvy;
-        }
-      });
-      fx[i] = s_.mass[i] * sx; fy[i] = s_.mass[i] * sy;
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (s_.kind[i] != FLUID) fluid_force_on_wall(i, fx[i], fy[i]);
     return {fx, fy};
   }
   bool has_wall_pair_forces() const override { return true; }
+
+ private:
+  // F_i = m_i sum_j m_j (-pf r_ij + lam v_ij) over the fluid neighbours j of wall particle i, from
+  // the store's current pressure, density and velocity (what compute_rates read).
+  void fluid_force_on_wall(std::size_t i, double& fx, double& fy) const {
+    const double h = p_.h, r2max = 4.0 * h * h, eta2 = 0.01 * h * h, r2min = 1e-18 * h * h;
+    const double visc_on = wall_viscosity() ? 1.0 : 0.0;
+    const Terms& terms = terms_;
+    const double xi = s_.x[i], yi = s_.y[i];
+    const PairRecord pi = pair_record(i);
+    double sx = 0, sy = 0;
+    cells_.for_each_candidate(xi, yi, [&](std::size_t j) {
+      if (s_.kind[j] != FLUID) return;
+      const double dx = xi - s_.x[j], dy = yi - s_.y[j], r2 = dx * dx + dy * dy;
+      if (r2 >= r2max || r2 <= r2min) return;
+      const PairRecord pj = pair_record(j);
+      const double F = k_.F_any(std::sqrt(r2));
+      const double dvx = pi.vx - pj.vx, dvy = pi.vy - pj.vy, vdotr = dvx * dx + dvy * dy;
+      const double qd = 1.0 / ((r2 + eta2) * (pi.rho + pj.rho));
+      const double pf = (Terms::pressure(pi, pj) - terms.viscosity.along_r(vdotr, pi.c + pj.c, qd, visc_on)) * F * pj.m;
+      sx -= pf * dx; sy -= pf * dy;
+      if constexpr (Terms::kLaminar) {
+        const double lam = terms.viscosity.along_v(r2, F, qd, visc_on) * pj.m;
+        sx += lam * dvx; sy += lam * dvy;
+      }
+    });
+    fx = s_.mass[i] * sx; fy = s_.mass[i] * sy;
+  }
+
+  // Energy budget: the work of the moving walls on the fluid over a step of length dt, from the
+  // pair forces of the rate evaluation that advances it (-F_i . v_i over moving wall particles i;
+  // F_i the fluid's force on i, so -F_i acts on the fluid). Only where some wall group moves.
+  void book_wall_work(double dt) {
+    if (!has_moving_walls_) return;
+    ScopedPhase ph(timers_, "energy");
+    const std::size_t n = s_.size();
+    double power = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : power)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (s_.kind[i] == FLUID || !groups_[static_cast<std::size_t>(s_.group[i])].motion.moving()) continue;
+      double fx, fy;
+      fluid_force_on_wall(i, fx, fy);
+      power -= fx * s_.vx[i] + fy * s_.vy[i];
+    }
+    wall_work_ += power * dt;
+  }
 
  protected:
   StepStatus take_step(double t_target) override {
@@ -376,6 +400,7 @@ class WCSPH final : public Solver {
     {
     ScopedPhase ph(timers_, "update");
     dt = clamp_dt_to(time_step(), t_target);
+    book_wall_work(dt);
     const bool euler = p_.verlet_reset_every > 0 && (step_ % p_.verlet_reset_every == 0);
     const std::size_t n = s_.size();
     const double dt2h = 0.5 * dt * dt;
@@ -437,6 +462,7 @@ class WCSPH final : public Solver {
     }
     prepare_stage(t_ + 0.5 * dt);
     compute_rates();
+    book_wall_work(dt);  // midpoint forces and wall velocities: those that advance the step
     {
       ScopedPhase ph(timers_, "update");
       const double hdt = 0.5 * dt;
