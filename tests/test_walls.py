@@ -373,7 +373,10 @@ def test_buchner_mps_loses_under_21pct_of_the_released_energy_before_impact(buch
 
 @pytest.mark.acceptance
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="measured at dp 0.01 (2 threads): MPS 754 N/m against "
+# not strict: the splash that loads the wall is chaotic, and the same commit reads 0.843 on one build
+# machine and 0.915 (MPS 754 / SPH-Adami 824 N/m) on another (an AMD EPYC host), bit-identical run
+# to run and across thread counts on each
+@pytest.mark.xfail(strict=False, raises=AssertionError, reason="measured at dp 0.01 (2 threads): MPS 754 N/m against "
                    "SPH-Adami 894 N/m, 0.843 (767 with the dry wall particles in the gradient, 724 with the "
                    "thesis' dummies outside the PPE and P = 0 at surface centres). Each balances its own "
                    "momentum (MPS 0.984, SPH 1.011); the balances differ because MPS arrives slower (2.17 "

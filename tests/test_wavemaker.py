@@ -173,7 +173,9 @@ def sponge_reflection(tmp_path_factory):
 
 
 @pytest.mark.acceptance
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="measured (x86-64-v3 build): Kr 0.145 over the band (two gauges "
+# not strict: the pore flow through the block is chaotic; the same commit reads Kr 0.145 on one
+# build machine and 0.093 (two gauges 0.068) on another (an AMD EPYC host)
+@pytest.mark.xfail(strict=False, raises=AssertionError, reason="measured (x86-64-v3 build): Kr 0.145 over the band (two gauges "
                    "0.194), 0.085 at the wave's own frequency; variants: a 4.5 m block 0.111, a 2 L "
                    "(4.68 m) block 0.167 over [14, 26] s, graded blocks (spacing 8 to 4) 0.107 and "
                    "(7 to 3) 0.175: the porous block of fixed particles reflects 10-18 % at dp 0.02")
