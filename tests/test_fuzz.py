@@ -70,7 +70,7 @@ def param_strategy(p):
 GEOMETRY = {"column_width", "column_height", "tank_length", "tank_height", "depth"}
 # SPH's compile-time switches: drawn together, as one of the compiled instances (else almost every
 # draw would be a combination outside the list, one ParameterError over and over)
-SPH_SWITCHES = ("kernel", "wall", "delta", "diffusion", "nu", "xsph_eps", "scheme")
+SPH_SWITCHES = ("kernel", "wall", "delta", "diffusion", "nu", "xsph_eps", "pair_pressure", "scheme")
 
 
 @st.composite
@@ -92,6 +92,8 @@ def sph_switches(draw, pset):
         out.update(nu=draw(st.floats(1e-7, 1e-2)))
     if v["xsph"]:
         out.update(xsph_eps=draw(st.floats(1e-3, 1.0)))
+    if v.get("pressure") == "riemann":  # it runs on the predictor-corrector only
+        out.update(pair_pressure="riemann", integrator="predictor_corrector")
     return out
 
 

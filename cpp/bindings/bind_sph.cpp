@@ -19,6 +19,9 @@ void register_sph(py::module_& m) {
       .value("none", DensityDiffusion::None)
       .value("molteni", DensityDiffusion::MolteniColagrossi)
       .value("fourtakas", DensityDiffusion::Fourtakas);
+  py::enum_<PairPressure>(m, "PairPressure")
+      .value("symmetric", PairPressure::Symmetric)
+      .value("riemann", PairPressure::Riemann);
 
   py::class_<SPHParams>(m, "SPHParams")
       .def(py::init<>())
@@ -29,6 +32,8 @@ void register_sph(py::module_& m) {
       .def_readwrite("alpha", &SPHParams::alpha).def_readwrite("xsph_eps", &SPHParams::xsph_eps)
       .def_readwrite("delta", &SPHParams::delta).def_readwrite("cfl", &SPHParams::cfl)
       .def_readwrite("diffusion", &SPHParams::diffusion).def_readwrite("nu", &SPHParams::nu)
+      .def_readwrite("pair_pressure", &SPHParams::pair_pressure)
+      .def_readwrite("riemann_flux", &SPHParams::riemann_flux)
       .def_readwrite("shifting", &SPHParams::shifting)
       .def_readwrite("shepard_every", &SPHParams::shepard_every)
       .def_readwrite("verlet_reset_every", &SPHParams::verlet_reset_every)
@@ -49,9 +54,10 @@ void register_sph(py::module_& m) {
       d["wall"] = v.wall == WallTreatment::Adami ? "adami" : "dbc";
       d["diffusion"] = py::cast(v.diffusion).attr("name");
       d["laminar"] = v.laminar;
+      d["pressure"] = py::cast(v.pressure).attr("name");
       d["xsph"] = v.xsph;
       out.append(d);
     }
     return out;
-  }, "The compiled WCSPH instances: dicts of kernel, wall, diffusion, laminar, xsph.");
+  }, "The compiled WCSPH instances: dicts of kernel, wall, diffusion, laminar, xsph, pressure.");
 }

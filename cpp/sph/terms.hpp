@@ -80,23 +80,67 @@ struct LaminarViscosity : ArtificialViscosity {
   double timestep_limit(double h) const { return nu > 0.0 ? 0.125 * h * h / nu : 1e300; }
 };
 
+// ---- the momentum pair term: the scalar along r_ij that multiplies -m_j grad_i W_ij ----
+
+/// eq 23: the symmetric pressure term P_i/rho_i^2 + P_j/rho_j^2 (PairRecord::pr).
+struct SymmetricPressure {
+  static constexpr PairPressure kind = PairPressure::Symmetric;
+  explicit SymmetricPressure(const SPHParams&) {}
+  double along_r(const PairRecord& pi, const PairRecord& pj, double, double) const { return pi.pr + pj.pr; }
+  double density(const PairRecord&, const PairRecord&, double, double, double, double) const { return 0.0; }
+};
+
+/// The low-dissipation Riemann solver of Zhang, Hu & Adams (2017), linearised along the pair line
+/// with i the left and j the right state, U_L - U_R = -v_ij . r_ij / r (> 0 when they approach):
+///   momentum (their eq 12, 16): 2 P* / (rho_i rho_j), P* = (P_i + P_j)/2 + rho_ij du min(eta max(du, 0), c_ij)/2,
+///     the dissipation limiter beta = min(eta max(du, 0) / c_ij, 1), eta = 3 (their eq 23): no
+///     dissipation where the pair separates, quadratic in du where it is compressed slowly;
+///   continuity (their eq 11, 15): 2 rho_i sum V_j (v_i - v*) . grad_i W, whose part beyond eq 21 is
+///     rho_i / rho_ij sum V_j (P_i - P_j) r F / c_ij, the pressure jump of U* = U_avg + (P_L - P_R) /
+///     (2 rho_ij c_ij), taken with rho_i ~ rho_ij so that it conserves mass pair by pair; its
+///     hydrostatic part rho0 g . r_ij is removed as in Fourtakas et al. (2019), so that water at rest
+///     beside a cut stencil diffuses nothing. Fluid-fluid pairs only, like the density diffusion.
+struct RiemannPressure {
+  static constexpr PairPressure kind = PairPressure::Riemann;
+  static constexpr double kEta = 3.0;  ///< limiter slope (Zhang, Hu & Adams 2017)
+  double gx_rho0, gy_rho0, flux2;  ///< rho0 g; 2 x the continuity flux's factor (1: the paper's)
+  explicit RiemannPressure(const SPHParams& p)
+      : gx_rho0(p.rho0 * p.gx), gy_rho0(p.rho0 * p.gy), flux2(2.0 * p.riemann_flux) {}
+  double along_r(const PairRecord& pi, const PairRecord& pj, double vdotr, double r) const {
+    const double du = -vdotr / r, c = 0.5 * (pi.c + pj.c), rho = 0.5 * (pi.rho + pj.rho);
+    const double p_sum = pi.pr * pi.rho * pi.rho + pj.pr * pj.rho * pj.rho;
+    const double diss = rho * du * std::min(kEta * std::max(du, 0.0), c);
+    return (p_sum + diss) / (pi.rho * pj.rho);
+  }
+  /// The continuity flux as a density-diffusion rate d (applied as -d V_j to i, +d V_i to j).
+  double density(const PairRecord& pi, const PairRecord& pj, double dx, double dy, double r, double F) const {
+    const double dp_dyn = pi.pr * pi.rho * pi.rho - pj.pr * pj.rho * pj.rho - (gx_rho0 * dx + gy_rho0 * dy);
+    return -flux2 * dp_dyn * r * F / (pi.c + pj.c);
+  }
+};
+
 // ---- the bundle ----
 
-/// The pair terms of one compiled WCSPH instance. The momentum pair term is the symmetric one of
-/// eq 23, P_i/rho_i^2 + P_j/rho_j^2 (PairRecord::pr); continuity is eq 21; XSPH eq 26.
-template <class D, class V, bool XSPH>
+/// The pair terms of one compiled WCSPH instance: density diffusion D, viscosity V, XSPH (eq 26)
+/// and the momentum pair term P (eq 23 symmetric, or the Riemann solver); continuity is eq 21.
+template <class D, class V, bool XSPH, class P = SymmetricPressure>
 struct Terms {
   using Diffusion = D;
   using Viscosity = V;
+  using Pressure = P;
   using Record = PairRecord;
   static constexpr bool kXSPH = XSPH;
   static constexpr bool kDiffusion = D::kind != DensityDiffusion::None;
   static constexpr bool kLaminar = V::kLaminar;
+  static constexpr bool kRiemann = P::kind == PairPressure::Riemann;
   D diffusion;
   V viscosity;
-  explicit Terms(const SPHParams& p) : diffusion(p), viscosity(p) {}
-  /// eq 23: the symmetric pressure pair term
-  static double pressure(const PairRecord& pi, const PairRecord& pj) { return pi.pr + pj.pr; }
+  P pressure_term;
+  explicit Terms(const SPHParams& p) : diffusion(p), viscosity(p), pressure_term(p) {}
+  /// the momentum pair term along r_ij (eq 23 or the Riemann solver's 2 P* / (rho_i rho_j))
+  double pressure(const PairRecord& pi, const PairRecord& pj, double vdotr, double r) const {
+    return pressure_term.along_r(pi, pj, vdotr, r);
+  }
 };
 
 }  // namespace pcbench::sph

@@ -32,11 +32,14 @@ std::unique_ptr<Solver> make_wcsph(const SPHParams& p, const std::string& kernel
   const DensityDiffusion diffusion = p.delta != 0.0 ? p.diffusion : DensityDiffusion::None;
   const bool laminar = p.nu != 0.0, xsph = p.xsph_eps != 0.0;
   for (const auto& v : sph_variants())
-    if (v.kernel == kernel && v.wall == p.wall && v.diffusion == diffusion && v.laminar == laminar && v.xsph == xsph)
+    if (v.kernel == kernel && v.wall == p.wall && v.diffusion == diffusion && v.laminar == laminar &&
+        v.xsph == xsph && v.pressure == p.pair_pressure)
       return v.make(p);
   throw std::invalid_argument(std::string("no compiled SPH instance for kernel ") + kernel + ", diffusion " +
                               diffusion_name(diffusion) + (laminar ? ", laminar viscosity" : "") +
-                              (xsph ? ", XSPH" : "") + " (sph_variants() lists the compiled ones)");
+                              (xsph ? ", XSPH" : "") +
+                              (p.pair_pressure == PairPressure::Riemann ? ", Riemann pair pressure" : "") +
+                              " (sph_variants() lists the compiled ones)");
 }
 
 }  // namespace pcbench

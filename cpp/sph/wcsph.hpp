@@ -25,6 +25,12 @@ enum class WallTreatment { DBC = 0, Adami = 1 };
 ///  Fourtakas: the same on the dynamic density, hydrostatic part removed (Fourtakas et al. 2019).
 enum class DensityDiffusion { None = 0, MolteniColagrossi = 1, Fourtakas = 2 };
 
+/// The momentum pair term (sph/terms.hpp):
+///  Symmetric: P_i/rho_i^2 + P_j/rho_j^2 (eq 23), the thesis';
+///  Riemann: the low-dissipation Riemann solver of Zhang, Hu & Adams (2017), whose dissipation
+///  acts on compression only, with its continuity flux (hydrostatic part removed).
+enum class PairPressure { Symmetric = 0, Riemann = 1 };
+
 struct SPHParams {
   double dp = 0.01;
   double h = 0.01414;              ///< smoothing length (thesis Table 1: sqrt(2) dp)
@@ -37,6 +43,8 @@ struct SPHParams {
   double delta = 0.0;              ///< density diffusion coefficient; 0 = off (compiled out)
   DensityDiffusion diffusion = DensityDiffusion::MolteniColagrossi;  ///< its formula where delta > 0
   double nu = 0.0;                 ///< laminar kinematic viscosity (Lo & Shao 2002), m^2/s; 0 = off
+  PairPressure pair_pressure = PairPressure::Symmetric;  ///< momentum pair term
+  double riemann_flux = 1.0;       ///< Riemann: factor on its continuity flux (1 = Zhang et al. 2017)
   double shifting = 0.0;           ///< particle shifting coefficient A (sph/shifting.hpp); 0 = off
   double cfl = 0.2;                ///< eq 38
   int shepard_every = 0;           ///< Shepard filter (eq 20) every N steps; 0 = off
@@ -55,6 +63,7 @@ struct SPHVariant {
   WallTreatment wall;
   DensityDiffusion diffusion;
   bool laminar, xsph;
+  PairPressure pressure;
   std::unique_ptr<Solver> (*make)(const SPHParams&);
 };
 

@@ -72,10 +72,10 @@ class WCSPH final : public Solver {
       const double dx = xi - s_.x[j], dy = yi - s_.y[j], r2 = dx * dx + dy * dy;
       if (r2 >= r2max || r2 <= r2min) return;
       const PairRecord pj = pair_record(j);
-      const double F = k_.F_any(std::sqrt(r2));
+      const double r = std::sqrt(r2), F = k_.F_any(r);
       const double dvx = pi.vx - pj.vx, dvy = pi.vy - pj.vy, vdotr = dvx * dx + dvy * dy;
       const double qd = 1.0 / ((r2 + eta2) * (pi.rho + pj.rho));
-      const double pf = (Terms::pressure(pi, pj) - terms.viscosity.along_r(vdotr, pi.c + pj.c, qd, visc_on)) * F * pj.m;
+      const double pf = (terms.pressure(pi, pj, vdotr, r) - terms.viscosity.along_r(vdotr, pi.c + pj.c, qd, visc_on)) * F * pj.m;
       sx -= pf * dx; sy -= pf * dy;
       if constexpr (Terms::kLaminar) {
         const double lam = terms.viscosity.along_v(r2, F, qd, visc_on) * pj.m;
@@ -307,7 +307,7 @@ class WCSPH final : public Solver {
         const double qd = 1.0 / ((r2 + eta2) * (pi.rho + pj.rho));
         const double inv_d = qd * (pi.rho + pj.rho);
         const double visc_on = (!kAdami || wall_visc) ? 1.0 : both_fluid;  // DBC: a constant 1, folded
-        const double pf = (Terms::pressure(pi, pj) - terms.viscosity.along_r(vdotr, pi.c + pj.c, qd, visc_on)) * F;
+        const double pf = (terms.pressure(pi, pj, vdotr, r) - terms.viscosity.along_r(vdotr, pi.c + pj.c, qd, visc_on)) * F;
         axi -= pj.m * pf * dx; ayi -= pj.m * pf * dy;
         if constexpr (Terms::kLaminar) {  // v_ji = -v_ij
           const double lam = terms.viscosity.along_v(r2, F, qd, visc_on);
@@ -321,6 +321,10 @@ class WCSPH final : public Solver {
         OM[q] = mu;
         if constexpr (Terms::kDiffusion) {
           const double d = terms.diffusion.pair(pi, pj, dx, dy, r2, F, inv_d) * both_fluid;
+          dr_i -= d * pj.vol; dr_j += d * pi.vol;
+        }
+        if constexpr (Terms::kRiemann) {  // the Riemann solver's continuity flux (terms.hpp)
+          const double d = terms.pressure_term.density(pi, pj, dx, dy, r, F) * both_fluid;
           dr_i -= d * pj.vol; dr_j += d * pi.vol;
         }
         dri += dr_i; OD[q] = dr_j;

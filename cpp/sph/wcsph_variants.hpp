@@ -12,9 +12,9 @@ std::unique_ptr<Solver> make_variant(const SPHParams& p) { return std::make_uniq
 
 template <class K, class T>
 void add_both_walls(std::vector<SPHVariant>& out, const char* kernel) {
-  out.push_back({kernel, WallTreatment::DBC, T::Diffusion::kind, T::kLaminar, T::kXSPH,
+  out.push_back({kernel, WallTreatment::DBC, T::Diffusion::kind, T::kLaminar, T::kXSPH, T::Pressure::kind,
                  &make_variant<K, T, WallTreatment::DBC>});
-  out.push_back({kernel, WallTreatment::Adami, T::Diffusion::kind, T::kLaminar, T::kXSPH,
+  out.push_back({kernel, WallTreatment::Adami, T::Diffusion::kind, T::kLaminar, T::kXSPH, T::Pressure::kind,
                  &make_variant<K, T, WallTreatment::Adami>});
 }
 

@@ -9,17 +9,26 @@ from .. import _core
 from ..params import Param, ParameterError, ParamSet, fill_core_params
 from .walls import attach_case
 
-# The low-dissipation set: Fourtakas density diffusion, laminar viscosity of water in place of the
-# artificial one, particle shifting (what `scheme=low_dissipation` sets where the user does not).
+# Presets of pair terms (what `scheme=NAME` sets where the run does not): low_dissipation =
+# Fourtakas density diffusion, laminar viscosity of water in place of the artificial one, particle
+# shifting; riemann = the Riemann pair pressure (its own continuity flux, no delta term) with the
+# laminar viscosity of water and particle shifting, on the predictor-corrector integrator.
 SCHEMES = {
     "thesis": {},
     "low_dissipation": {"alpha": 0.0, "nu": 1.0e-6, "delta": 0.1, "diffusion": "fourtakas", "shifting": 2.0},
+    "riemann": {"pair_pressure": "riemann", "alpha": 0.0, "nu": 1.0e-6, "delta": 0.0, "shifting": 2.0,
+                "integrator": "predictor_corrector"},
 }
+
+
+def _scheme_help() -> str:
+    return "; ".join(f"{name} = " + ", ".join(f"{k} {v}" for k, v in sets.items())
+                     for name, sets in SCHEMES.items() if sets)
 
 PARAMS = ParamSet([
     Param("scheme", "thesis", "-", "preset of pair terms: thesis = the parameters as they stand (the "
-          "reproduction); low_dissipation = " + ", ".join(f"{k} {v}" for k, v in SCHEMES["low_dissipation"].items())
-          + " wherever the run does not set them itself", kind=str, choices=tuple(SCHEMES)),
+          "reproduction); " + _scheme_help() + " wherever the run does not set them itself",
+          kind=str, choices=tuple(SCHEMES)),
     Param("c0", 85.0, "m/s", "reference speed of sound (eq 29)", low=0.0, low_open=True, cpp=True),
     Param("c0_factor", 0.0, "-", "c0 = c0_factor U, U the case's characteristic velocity (sqrt(g H) of "
           "a dam-break column, sqrt(g h) of a flume or a still tank, the larger of sqrt(g h) and the "
@@ -45,6 +54,14 @@ PARAMS = ParamSet([
     Param("nu", 0.0, "m^2/s", "laminar kinematic viscosity (Lo & Shao 2002 eq 9, Morris et al. 1997), "
           "beside the artificial alpha (set alpha 0 for laminar alone); 1e-6 is water; 0 compiles "
           "it out", low=0.0, high=1.0, cpp=True),
+    Param("pair_pressure", "symmetric", "-", "momentum pair term: symmetric = P_i/rho_i^2 + P_j/rho_j^2 "
+          "(eq 23), the thesis'; riemann = the low-dissipation Riemann solver of Zhang, Hu & Adams "
+          "(2017) eq 11-16 with its limiter (eq 23, eta 3): dissipation on compression only, and its "
+          "continuity flux with the hydrostatic part removed (use with delta 0 and alpha 0)",
+          kind=str, choices=("symmetric", "riemann"), cpp=True),
+    Param("riemann_flux", 1.0, "-", "pair_pressure=riemann: factor on the Riemann solver's continuity "
+          "flux (the pressure jump of U*, Zhang et al. 2017 eq 15); 1 = the paper's", low=0.0, high=2.0,
+          cpp=True),
     Param("shifting", 0.0, "-", "particle shifting coefficient A (Lind et al. 2012 eq 9-11, D = A h |v| dt "
           "of Skillen et al. 2013; tangential only at the free surface); 0 = off, 2 is usual",
           low=0.0, high=10.0, cpp=True),
@@ -70,6 +87,11 @@ def validate_parameters(values: dict) -> None:
     (centres at dp/2, 3dp/2, ... behind the face), i.e. wall_layers >= 2 h / dp; fewer truncate
     the kernel at the wall, so the wall under-supports the fluid next to it."""
     check_compiled(values)
+    if values["pair_pressure"] == "riemann" and values["integrator"] == "verlet":
+        # measured: the dam break at dp 0.01 stops on a density error within 30 steps
+        raise ParameterError("integrator", "verlet with pair_pressure=riemann: the leapfrog density update "
+                             "(eq 53) amplifies the Riemann solver's continuity flux, a diffusion; allowed: "
+                             "integrator=predictor_corrector")
     layers = values.get("wall_layers")
     need = int(np.ceil(2.0 * values["h_factor"] - 1e-9))
     if layers is not None and layers < need:
@@ -87,7 +109,7 @@ def apply_scheme(values: dict, given: dict) -> None:
 
 
 def compiled_variants() -> list[dict]:
-    """The compiled WCSPH instances (kernel, wall, diffusion, laminar, xsph), [] for a core that
+    """The compiled WCSPH instances (kernel, wall, diffusion, laminar, xsph, pressure), [] for a core that
     predates the list (it then decides itself)."""
     fn = getattr(_core, "sph_variants", None)
     return list(fn()) if fn else []
@@ -97,7 +119,8 @@ def variant_of(values: dict) -> dict:
     """The compiled-instance key that resolved parameters select."""
     return {"kernel": values["kernel"], "wall": values["wall"],
             "diffusion": values["diffusion"] if values["delta"] > 0 else "none",
-            "laminar": values["nu"] > 0, "xsph": values["xsph_eps"] > 0}
+            "laminar": values["nu"] > 0, "xsph": values["xsph_eps"] > 0,
+            "pressure": values["pair_pressure"]}
 
 
 def check_compiled(values: dict) -> None:
@@ -109,6 +132,10 @@ def check_compiled(values: dict) -> None:
     want = variant_of(values)
     if want in variants:
         return
+    if variants and "pressure" not in variants[0]:  # a core that predates the pair-pressure switch
+        want.pop("pressure")
+        if want in variants:
+            return
     def distance(v):
         return sum(v[k] != want[k] for k in want)
     best = min(distance(v) for v in variants)
@@ -119,12 +146,16 @@ def check_compiled(values: dict) -> None:
             return "xsph_eps > 0" if value else "xsph_eps = 0"
         if k == "diffusion" and value == "none":
             return "delta = 0"
+        if k == "pressure":
+            return f"pair_pressure={value}"
         return f"{k}={value}"
     near = [", ".join(setting(k, v[k]) for k in want if v[k] != want[k])
             for v in variants if distance(v) == best]
-    field = "nu" if want["laminar"] else "diffusion" if want["diffusion"] == "fourtakas" else "kernel"
+    field = ("pair_pressure" if want.get("pressure") == "riemann" else "nu" if want["laminar"]
+             else "diffusion" if want["diffusion"] == "fourtakas" else "kernel")
     raise ParameterError(field, f"no compiled SPH instance for kernel {want['kernel']}, wall {want['wall']}, "
-                         f"diffusion {want['diffusion']}, laminar {want['laminar']}, xsph {want['xsph']}; "
+                         f"diffusion {want['diffusion']}, laminar {want['laminar']}, xsph {want['xsph']}"
+                         + (f", pair_pressure {want['pressure']}" if "pressure" in want else "") + "; "
                          f"nearest compiled: change {' | '.join(sorted(set(near)))} "
                          "(the list is in cpp/sph/wcsph_thesis.cpp and wcsph_modern.cpp)")
 
