@@ -9,8 +9,8 @@ import pytest
 
 from conftest import require_ok, run_case
 from pcbench.analysis.impacts import dominant_period, impact_statistics
-from pcbench.analysis.sloshing import (density_error_after_start, faltinsen_error, spheric10_impacts,
-                                       spheric10_summary, thesis_impacts)
+from pcbench.analysis.sloshing import (density_error_after_start, faltinsen_error, forced_response_noise,
+                                       spheric10_impacts, spheric10_summary, thesis_impacts)
 
 PERIOD = 1.3
 # The mission's targets (the strict xfails hold those it misses) and, per model, the gates at 1.5x
@@ -60,6 +60,23 @@ def test_impact_statistics_recover_synthetic_peak_rise_impulse_and_period_within
     assert s["secondary_to_peak"] == pytest.approx(0.4, rel=0.01)
     assert s["peak_spacing"] == pytest.approx(PERIOD, rel=1e-3)
     assert st.period == pytest.approx(PERIOD, rel=0.01)
+
+
+def test_forced_response_noise_separates_three_harmonics_from_white_noise_within_5pct():
+    """A mean, three harmonics of the forcing and white noise of rms 7 on a first harmonic of 50:
+    the ratio is 7 / 50 within 5 %; without the noise it is 0 (to rounding); harmonics above the
+    third count as noise."""
+    rng = np.random.default_rng(3)
+    T = 2.6
+    t = np.arange(0.0, 13.0, 0.005)
+    w = 2 * np.pi / T
+    clean = 100 + 50 * np.sin(w * t + 0.3) + 10 * np.cos(2 * w * t) + 5 * np.sin(3 * w * t)
+    noisy = forced_response_noise(t, clean + rng.normal(0.0, 7.0, t.size), T, 2 * T)
+    assert noisy["amplitude"] == pytest.approx(50.0, rel=0.02)  # its standard error: 0.45 %
+    assert noisy["ratio"] == pytest.approx(7.0 / 50.0, rel=0.05)
+    assert forced_response_noise(t, clean, T, 2 * T)["ratio"] < 1e-10
+    fourth = forced_response_noise(t, clean + 20 * np.cos(4 * w * t), T, 2 * T)
+    assert fourth["residual_rms"] == pytest.approx(20 / np.sqrt(2), rel=0.02)
 
 
 def test_dominant_period_of_a_noisy_periodic_trace_within_0p5pct():

@@ -82,3 +82,27 @@ def spheric10_summary(rows: list[dict]) -> dict:
 
 __all__ = ["density_error_after_start", "faltinsen_error", "moving_mean", "spheric10_experiment", "spheric10_impacts",
            "spheric10_summary", "thesis_impacts"]
+
+
+def forced_response_noise(t, p, period: float, t_start: float, harmonics: int = 3) -> dict:
+    """How much of a forced signal (a wall probe under harmonic forcing) is noise: the least-squares
+    fit of a mean and the first `harmonics` harmonics of the forcing frequency 1/period over
+    t >= t_start, and what it leaves. amplitude: the first harmonic's; residual_rms: the rms of
+    p minus the fit; ratio = residual_rms / amplitude (0 for a clean periodic response)."""
+    t, p = np.asarray(t, float), np.asarray(p, float)
+    keep = (t >= t_start) & np.isfinite(p)
+    t, p = t[keep], p[keep]
+    if t.size < 2 * harmonics + 2:
+        raise ValueError(f"forced_response_noise: {t.size} samples after t = {t_start:g} s; allowed: at least "
+                         f"{2 * harmonics + 2} for {harmonics} harmonics")
+    w = 2.0 * np.pi / period
+    cols = [np.ones_like(t)]
+    for k in range(1, harmonics + 1):
+        cols += [np.cos(k * w * t), np.sin(k * w * t)]
+    a = np.stack(cols, axis=1)
+    coef, *_ = np.linalg.lstsq(a, p, rcond=None)
+    residual = p - a @ coef
+    amplitude = float(np.hypot(coef[1], coef[2]))
+    rms = float(np.sqrt(np.mean(residual ** 2)))
+    return {"amplitude": amplitude, "residual_rms": rms,
+            "ratio": rms / amplitude if amplitude > 0 else float("inf")}
