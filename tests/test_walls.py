@@ -362,6 +362,35 @@ def test_buchner_mps_loses_under_5pct_of_the_released_energy_before_impact(buchn
     assert _runup(buchner_mps)["energy_loss"] < 0.05
 
 
+def _loss_split(run):
+    """Shares of the potential energy released until the front meets the wall: lost in all (as
+    runup_summary reads it from kinetic and potential energy), taken by the collision model, lost by
+    the scheme (the core's energy budget)."""
+    s = _runup(run)
+    ts = run.timeseries
+    row = ts.iloc[int(np.argmin(np.abs(ts["t"] - s["t_arrival"])))]
+    released = ts["potential_energy"].iloc[0] - row["potential_energy"]
+    return {"loss": s["energy_loss"], "collision": -row["energy_collision"] / released,
+            "scheme": row["energy_scheme_loss"] / released, "removed": -row["energy_parts_out"] / released}
+
+
+@pytest.mark.acceptance
+def test_buchner_energy_budget_finds_the_collision_model_mps_first_sink_and_a_minor_one_in_sph(buchner_p1,
+                                                                                               buchner_mps_coarse):
+    """dp 0.02, until the front meets the wall. Measured: MPS loses 21.5 % of the released energy,
+    16.2 % to the collision model between fluid particles (eq 35) and 5.3 % in the scheme;
+    SPH-Adami (collision 0.8 / 0.2 at the walls) 3.7 %: 0.3 % collision, 3.4 % scheme. Gates: the
+    budget's parts add up to the loss read from the fluid's energy (1e-6); the collision model takes
+    over half of MPS's loss and under 1 % of the released energy in SPH."""
+    split = {"MPS": _loss_split(buchner_mps_coarse), "SPH-Adami": _loss_split(buchner_p1["run"])}
+    for name, sp in split.items():
+        print(f"\n{name} dp 0.02: lost {sp['loss']:.2%} before impact: collision model {sp['collision']:.2%}, "
+              f"scheme {sp['scheme']:.2%}, removed particles {sp['removed']:.2%}")
+        assert sp["collision"] + sp["scheme"] + sp["removed"] == pytest.approx(sp["loss"], abs=1e-6)
+    assert split["MPS"]["collision"] > 0.5 * split["MPS"]["loss"]
+    assert 0.0 <= split["SPH-Adami"]["collision"] < 0.01
+
+
 @pytest.mark.acceptance
 @pytest.mark.slow
 def test_buchner_mps_loses_under_21pct_of_the_released_energy_before_impact(buchner_mps):
