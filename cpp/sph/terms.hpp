@@ -90,12 +90,13 @@ struct SymmetricPressure {
   double density(const PairRecord&, const PairRecord&, double, double, double, double) const { return 0.0; }
 };
 
-/// The low-dissipation Riemann solver of Zhang, Hu & Adams (2017), linearised along the pair line
-/// with i the left and j the right state, U_L - U_R = -v_ij . r_ij / r (> 0 when they approach):
-///   momentum (their eq 12, 16): 2 P* / (rho_i rho_j), P* = (P_i + P_j)/2 + rho_ij du min(eta max(du, 0), c_ij)/2,
-///     the dissipation limiter beta = min(eta max(du, 0) / c_ij, 1), eta = 3 (their eq 23): no
+/// The low-dissipation Riemann solver of Zhang, Hu & Adams (J. Comput. Phys. 335, 2017), the
+/// linearised Riemann problem along the pair line with i the left and j the right state,
+/// du = U_L - U_R = -v_ij . r_ij / r (> 0 when they approach):
+///   momentum: 2 P* / (rho_i rho_j), P* = (P_i + P_j)/2 + rho_ij du min(eta max(du, 0), c_ij)/2,
+///     i.e. their dissipation limiter beta = min(eta max(du, 0) / c_ij, 1) with eta = 3: no
 ///     dissipation where the pair separates, quadratic in du where it is compressed slowly;
-///   continuity (their eq 11, 15): 2 rho_i sum V_j (v_i - v*) . grad_i W, whose part beyond eq 21 is
+///   continuity: 2 rho_i sum V_j (v_i - v*) . grad_i W, whose part beyond eq 21 is
 ///     rho_i / rho_ij sum V_j (P_i - P_j) r F / c_ij, the pressure jump of U* = U_avg + (P_L - P_R) /
 ///     (2 rho_ij c_ij), taken with rho_i ~ rho_ij so that it conserves mass pair by pair; its
 ///     hydrostatic part rho0 g . r_ij is removed as in Fourtakas et al. (2019), so that water at rest

@@ -56,11 +56,13 @@ PARAMS = ParamSet([
           "it out", low=0.0, high=1.0, cpp=True),
     Param("pair_pressure", "symmetric", "-", "momentum pair term: symmetric = P_i/rho_i^2 + P_j/rho_j^2 "
           "(eq 23), the thesis'; riemann = the low-dissipation Riemann solver of Zhang, Hu & Adams "
-          "(2017) eq 11-16 with its limiter (eq 23, eta 3): dissipation on compression only, and its "
-          "continuity flux with the hydrostatic part removed (use with delta 0 and alpha 0)",
+          "(J. Comput. Phys. 2017) with its dissipation limiter (eta 3): dissipation on compression "
+          "only, and its continuity flux with the hydrostatic part removed (use with delta 0 and alpha "
+          "0; predictor_corrector only)",
           kind=str, choices=("symmetric", "riemann"), cpp=True),
     Param("riemann_flux", 1.0, "-", "pair_pressure=riemann: factor on the Riemann solver's continuity "
-          "flux (the pressure jump of U*, Zhang et al. 2017 eq 15); 1 = the paper's", low=0.0, high=2.0,
+          "flux (the pressure jump of its interface velocity U*, Zhang et al. 2017); 1 = the paper's",
+          low=0.0, high=2.0,
           cpp=True),
     Param("shifting", 0.0, "-", "particle shifting coefficient A (Lind et al. 2012 eq 9-11, D = A h |v| dt "
           "of Skillen et al. 2013; tangential only at the free surface); 0 = off, 2 is usual",
