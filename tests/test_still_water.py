@@ -145,3 +145,35 @@ def test_still_water_kinetic_energy_and_wall_load_error_within_1p5x_of_their_mea
     assert ke <= MARGIN * m["ke"]
     assert abs(err) <= MARGIN * abs(m["load"])
     assert int(r.timeseries.crossed_walls.max()) == 0
+
+
+# The largest fall of the fluid's potential energy below its start over the 20 s, as a share of
+# the start's (M g h / 2 for the column), measured at this commit: the column settles on its walls
+# (DBC's gap: 0.20 %), or sinks (MPS: its centre of mass 1.5 mm, 0.06 dp, lower; of the 1.79 J/m the
+# energy budget gives the fluid-fluid collision model 1.43 J/m and the scheme 0.25 J/m).
+PE_FALL = {"sph-dbc": 2.04e-3, "sph-adami": 6.2e-5, "mps": 1.167e-2}
+PE_BOUND = 0.005    # the mission's: never more than 0.5 % below the still water's
+MPS_SINKS = ("measured 1.17 %: MPS's still column sinks by 0.06 dp; the fluid-fluid collision model takes "
+             "1.43 J/m and the scheme 0.25 J/m over 20 s")
+
+
+def _pe_fall(r, model):
+    ts = r.timeseries
+    pe = ts.potential_energy.to_numpy()
+    fall = float((pe[0] - pe.min()) / pe[0])
+    print(f"{model}: potential energy at most {fall:.3%} below its start; nn_p10 min {ts.nn_p10.min():.3f}, "
+          f"nn_min min {ts.nn_min.min():.3f} dp; energy budget: scheme {ts.energy_scheme_loss.iloc[-1]:.3f} J/m, "
+          f"collision model {ts.energy_collision.iloc[-1]:.3f} J/m")
+    return fall
+
+
+@pytest.mark.acceptance
+@pytest.mark.parametrize("model", [_marks(m, {"mps": MPS_SINKS}) for m in MODELS])
+def test_still_water_potential_energy_never_falls_half_a_percent_below_its_start(still, model):
+    assert _pe_fall(still(model), model) <= PE_BOUND
+
+
+@pytest.mark.acceptance
+@pytest.mark.parametrize("model", list(MODELS))
+def test_still_water_potential_energy_fall_within_1p5x_of_its_measured_value(still, model):
+    assert _pe_fall(still(model), model) <= MARGIN * PE_FALL[model]
