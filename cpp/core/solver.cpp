@@ -65,17 +65,23 @@ void Solver::end_step(double dt) {
   dt_ = dt;
   ++step_;
   apply_wall_motion(t_);
+  // the energy budget: one sum of the fluid's energy before the stages and one after each (the
+  // wall motion and after_wall_motion, e.g. Shepard's density filter, leave it as it is)
+  const bool staged = !modifiers_.empty() || (kOptionalTermsCompiled && !regularisers_.empty());
+  double e = staged ? fluid_mechanical_energy() : 0.0;
   if constexpr (kOptionalTermsCompiled) {
     RegulariserContext ctx{s_, cells_, groups_, dp_, dt};
     for (auto& r : regularisers_) {
       ScopedPhase ph(timers_, r->name());
-      booked_stage(r->name(), [&] { r->apply(ctx); });
+      r->apply(ctx);
+      e = book_energy(r->name(), e);
     }
   }
   after_wall_motion(dt);
   for (auto& m : modifiers_) {
     ScopedPhase ph(timers_, m->name());
-    booked_stage(m->name(), [&] { m->apply(s_, t_, dt); });
+    m->apply(s_, t_, dt);
+    e = book_energy(m->name(), e);
   }
 }
 

@@ -240,13 +240,20 @@ class Solver {
         e += s_.mass[i] * (0.5 * (s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i]) - gx_ * s_.x[i] - gy_ * s_.y[i]);
     return e;
   }
+  /// Book the change of the fluid's mechanical energy since `e_before` under `name` in the energy
+  /// budget; returns the energy now (the next stage's `e_before`).
+  double book_energy(const char* name, double e_before) {
+    const double e = fluid_mechanical_energy();
+    energy_exchange_[name] += e - e_before;
+    return e;
+  }
   /// Run a stage that changes the fluid's velocities or positions outside the pair terms and book
-  /// its change of mechanical energy under `name` in the energy budget.
+  /// its change of mechanical energy under `name`.
   template <class F>
   void booked_stage(const char* name, F&& stage) {
     const double e0 = fluid_mechanical_energy();
     stage();
-    energy_exchange_[name] += fluid_mechanical_energy() - e0;
+    book_energy(name, e0);
   }
   /// Sort the store by cell for queries between steps, keeping each particle's pressure with it
   /// (pressure is not a persistent array: MPS warm-starts its solve from it).

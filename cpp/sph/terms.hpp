@@ -87,7 +87,6 @@ struct SymmetricPressure {
   static constexpr PairPressure kind = PairPressure::Symmetric;
   explicit SymmetricPressure(const SPHParams&) {}
   double along_r(const PairRecord& pi, const PairRecord& pj, double, double) const { return pi.pr + pj.pr; }
-  double density(const PairRecord&, const PairRecord&, double, double, double, double) const { return 0.0; }
 };
 
 /// The low-dissipation Riemann solver of Zhang, Hu & Adams (J. Comput. Phys. 335, 2017), the
