@@ -58,6 +58,27 @@ def require_ok(r: pcbench.RunResult) -> pcbench.RunResult:
     return r
 
 
+def run_once_per_key(tmp_path_factory, make):
+    """get(key): make(folder, key) run once per key into a fresh folder and checked with
+    require_ok, then shared by the tests of a module (its fixture returns this)."""
+    cache = {}
+
+    def get(key):
+        if key not in cache:
+            cache[key] = require_ok(make(tmp_path_factory.mktemp(str(key)), key))
+        return cache[key]
+
+    return get
+
+
+def still_tank_wall_error(out, **params) -> dict:
+    """The hydrostatic case's 1 x 0.5 m still tank at dp 0.02 for 3 s with Adami walls and `params`:
+    its error metrics (wall_pressure_error, kinetic_energy)."""
+    from pcbench.cases import get_case
+    r = require_ok(run_case("hydrostatic", out, dp=0.02, t_end=3.0, wall="adami", **params))
+    return get_case("hydrostatic").error_metrics(r.manifest["parameters"], r.timeseries, r.manifest)
+
+
 @pytest.fixture
 def run(tmp_path):
     """run(case, method="sph", **params): run_case into a fresh folder under the test's tmp_path."""

@@ -30,7 +30,7 @@ from pcbench.cases import get_case
 from pcbench.params import ParameterError
 from pcbench.runner import resolve
 
-from conftest import G, RHO, STILL_TANK, require_ok, run_case
+from conftest import G, RHO, STILL_TANK, require_ok, run_case, still_tank_wall_error
 
 LOW_DISSIPATION = {"alpha": 0.0, "nu": 1e-6, "delta": 0.1, "diffusion": "fourtakas", "shifting": 2.0}
 WAVE = {"dp": 0.01, "t_end": 8.25}
@@ -90,12 +90,7 @@ def test_fourtakas_diffusion_keeps_the_hydrostatic_wall_pressure_that_molteni_co
     """Still tank (1 x 0.5 m, dp 0.02, 3 s, Adami). Measured error 1.82 % (Fourtakas) and 7.33 %
     (Molteni-Colagrossi); gates: Fourtakas within 2.73 % (1.5x), Molteni at least 2x Fourtakas
     (the term must differ: with the hydrostatic part kept the two would read alike)."""
-    c = get_case("hydrostatic")
-    err = {}
-    for d in ("fourtakas", "molteni"):
-        r = require_ok(run_case("hydrostatic", tmp_path / d, dp=0.02, t_end=3.0, wall="adami", delta=0.1,
-                                diffusion=d))
-        err[d] = c.error_metrics(r.manifest["parameters"], r.timeseries, r.manifest)
+    err = {d: still_tank_wall_error(tmp_path / d, delta=0.1, diffusion=d) for d in ("fourtakas", "molteni")}
     print({d: {k: f"{x:.3g}" for k, x in e.items()} for d, e in err.items()})
     assert err["fourtakas"]["wall_pressure_error"] <= 0.0273
     assert err["molteni"]["wall_pressure_error"] >= 2.0 * err["fourtakas"]["wall_pressure_error"]

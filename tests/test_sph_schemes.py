@@ -15,7 +15,7 @@ from pcbench.methods.sph import SCHEMES
 from pcbench.params import ParameterError
 from pcbench.runner import resolve
 
-from conftest import G, require_ok, run_case
+from conftest import G, require_ok, run_case, run_once_per_key, still_tank_wall_error
 
 WAVE = {"dp": 0.01, "t_end": 8.25}
 
@@ -64,13 +64,11 @@ def test_riemann_scheme_standing_wave_viscosity_at_most_5x_water(riemann_wave):
 
 
 @pytest.mark.acceptance
-def test_riemann_still_tank_keeps_the_hydrostatic_wall_pressure_within_2pct(tmp_path):
+def test_riemann_still_tank_keeps_the_hydrostatic_wall_pressure_within_1p8pct(tmp_path):
     """Still tank (1 x 0.5 m, dp 0.02, 3 s, Adami): the continuity flux carries the dynamic pressure
     jump only (rho0 g . r_ij removed), so water at rest keeps rho g h at the bed. Measured 1.20 %;
     gate 1.8 % (1.5x; the Fourtakas diffusion reads 1.82 % on the same tank)."""
-    c = get_case("hydrostatic")
-    r = require_ok(run_case("hydrostatic", tmp_path, dp=0.02, t_end=3.0, wall="adami", scheme="riemann"))
-    e = c.error_metrics(r.manifest["parameters"], r.timeseries, r.manifest)
+    e = still_tank_wall_error(tmp_path, scheme="riemann")
     print(f"\nriemann still tank: {e}")
     assert e["wall_pressure_error"] <= 0.018
 
@@ -80,14 +78,8 @@ FRONT_MEASURED = {"low_dissipation": 0.152}  # riemann 0.146: not run here (32 s
 
 @pytest.fixture(scope="module")
 def scheme_dambreak(tmp_path_factory):
-    cache = {}
-
-    def get(scheme):
-        if scheme not in cache:
-            cache[scheme] = require_ok(run_case("dambreak", tmp_path_factory.mktemp(scheme), scheme=scheme,
-                                                t_end=0.3, threads=2))
-        return cache[scheme]
-    return get
+    return run_once_per_key(tmp_path_factory,
+                            lambda out, scheme: run_case("dambreak", out, scheme=scheme, t_end=0.3, threads=2))
 
 
 def _front_error(r):

@@ -16,7 +16,7 @@ import pytest
 
 from pcbench.analysis.sloshing import forced_response_noise
 
-from conftest import require_ok, run_case
+from conftest import run_case, run_once_per_key
 
 T = 2.6
 PITCH = {"motion": "roll", "amplitude": 2.0, "period": T, "ramp_periods": 1, "t_end": 4 * T, "dp": 0.01,
@@ -28,14 +28,8 @@ MEASURED = {"thesis": (49.0, 40.0), "low_dissipation": (0.067, 0.049)}
 
 @pytest.fixture(scope="module")
 def pitched(tmp_path_factory):
-    cache = {}
-
-    def get(scheme):
-        if scheme not in cache:
-            cache[scheme] = require_ok(run_case("sloshing", tmp_path_factory.mktemp(scheme), scheme=scheme,
-                                                threads=2, **PITCH))
-        return cache[scheme]
-    return get
+    return run_once_per_key(tmp_path_factory,
+                            lambda out, scheme: run_case("sloshing", out, scheme=scheme, threads=2, **PITCH))
 
 
 def _noise(r, column):
