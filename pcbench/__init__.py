@@ -1,4 +1,33 @@
-"""pcbench: particle CFD (WCSPH and MPS) for violent free-surface flow."""
+"""pcbench: particle CFD (WCSPH and MPS) for violent free-surface flow.
+
+Two-dimensional weakly compressible SPH (``method="sph"``) and the moving particle
+semi-implicit method (``method="mps"``) on a compiled core, with the cases of the thesis and
+their experiments: dam break, hydrostatic tank, sloshing tanks, standing-wave decay and a piston
+wave flume (:mod:`pcbench.cases`), and their analysis (:mod:`pcbench.analysis`).
+
+The package exports:
+
+- :func:`run`: run a case with a method and write a run folder;
+- :func:`resume`: continue a killed or interrupted run from its latest checkpoint;
+- :func:`load`: open an existing run folder;
+- :class:`RunResult`: what the three return (manifest, timeseries, snapshots);
+- :class:`ParameterError`: raised for bad input, naming the parameter;
+- ``__version__``: the installed version (``"0.0.0+unknown"`` from a source tree without
+  install).
+
+All quantities are SI: lengths in m, times in s, pressures in Pa, densities in kg/m^3; the flow
+is 2D, so masses, forces and energies are per metre of width.
+
+Examples
+--------
+>>> import pcbench
+>>> result = pcbench.run("dambreak", out="runs/db", dp=0.02, t_end=0.1, vtk=False)
+>>> result.ok
+True
+>>> result.timeseries[["t", "front_x"]].tail(1)
+      t   front_x
+20  0.1  0.216541
+"""
 from importlib.metadata import PackageNotFoundError, version as _version
 
 try:

@@ -9,7 +9,33 @@ from typing import Any, Callable, Sequence
 
 
 class ParameterError(ValueError):
-    """Bad user input: names the field and what is allowed."""
+    """Bad user input: names the field and what is allowed.
+
+    A subclass of :class:`ValueError`, raised before anything is written (by :func:`pcbench.run`
+    when it validates its parameters, and by :func:`pcbench.resume` for a folder it cannot
+    continue). The message reads ``parameter '<name>': <what is wrong>; allowed: <what is>``.
+
+    Parameters
+    ----------
+    name : str
+        The parameter (or input field, e.g. ``"out"`` or ``"case"``) at fault.
+    message : str
+        What is wrong and what is allowed.
+
+    Attributes
+    ----------
+    name : str
+        The parameter at fault.
+
+    Examples
+    --------
+    >>> import pcbench
+    >>> try:
+    ...     pcbench.run("dambreak", dp=-1.0)
+    ... except pcbench.ParameterError as exc:
+    ...     print(exc.name)
+    dp
+    """
 
     def __init__(self, name: str, message: str):
         super().__init__(f"parameter '{name}': {message}")

@@ -1,5 +1,20 @@
 """Drive a case with a method: validate input, build, step, record, write the run folder; resume a
-run folder from its last checkpoint."""
+run folder from its last checkpoint.
+
+A run folder holds what a run writes (``RUN_OUTPUTS``):
+
+- ``manifest.json``: case, method, every resolved parameter, versions, machine, particle counts,
+  status and timings (see :attr:`RunResult.manifest`);
+- ``timeseries.csv``: one row per output time (every ``output_dt`` seconds and at ``t_end``),
+  flushed as it is written, so a killed run keeps every row up to its last output time;
+- ``snapshots/NNNNNN.npz`` (and ``.vtu`` with ``snapshots.pvd`` when ``vtk`` is on): the particles
+  every ``snapshot_dt`` seconds;
+- ``checkpoints/NNNNNN.npz`` with ``checkpoint_dt`` > 0: the solver state from which :func:`resume`
+  continues a killed or interrupted run.
+
+The public entry points are :func:`run`, :func:`resume` and :func:`load` (also exported as
+``pcbench.run``, ``pcbench.resume`` and ``pcbench.load``); each returns a :class:`RunResult`.
+"""
 from __future__ import annotations
 
 import datetime as _dt
@@ -41,31 +56,121 @@ LOCK_FILE = ".pcbench.lock"
 
 @dataclass
 class RunResult:
+    """A run folder opened for analysis: its manifest, its timeseries and its snapshots.
+
+    Returned by :func:`run`, :func:`resume` and :func:`load`. The object holds what was read when
+    it was made; a run still being written by another process is not followed (call
+    :func:`load` again).
+
+    Examples
+    --------
+    >>> import pcbench
+    >>> # the folder of pcbench.run("dambreak", out="runs/db", dp=0.02, t_end=0.1, vtk=False)
+    >>> result = pcbench.load("runs/db")
+    >>> result.ok
+    True
+    >>> result.manifest["particles"]["fluid"]
+    120
+    >>> result.timeseries[["t", "front_x"]].iloc[-1].round(3).tolist()
+    [0.1, 0.217]
+    """
+
+    #: The run folder.
     out: Path
+    #: The parsed ``manifest.json``. Keys include ``case``, ``method``, ``parameters`` (every
+    #: resolved parameter, SI units), ``pcbench_version``, ``git_commit``, ``started`` and
+    #: ``finished`` (ISO 8601 local time), ``machine``, ``particles`` (counts of ``fluid``,
+    #: ``wall``, ``dummy`` and ``total``), ``threads``, ``probes``, ``steps``, ``simulated_time``
+    #: (s), ``wall_seconds_step_loop`` (s), ``ns_per_particle_step``, ``phase_seconds`` (s per
+    #: solver phase), ``snapshots``, ``collisions``, ``particles_out`` and ``status`` with its
+    #: ``message``. ``status`` is one of ``"running"`` (being written, or killed: see
+    #: :attr:`killed`), ``"completed"``, ``"interrupted"`` (Ctrl-C) or ``"unstable"``
+    #: (stopped by a stability check; ``message`` says which and where). A resumed run also
+    #: lists ``resumed_from``.
     manifest: dict
+    #: The rows of ``timeseries.csv``, one per output time. Columns include ``t`` (s), ``dt``
+    #: (s), ``step``, the case's own diagnostics (e.g. ``front_x`` in m for the dam break),
+    #: ``max_density_error`` (``max abs(rho / rho0 - 1)``), ``kinetic_energy`` and
+    #: ``potential_energy`` (J per metre of width), the particle-order measures ``nn_p10`` and
+    #: ``nn_min`` (in dp), the wall diagnostics ``crossed_walls`` and ``gap_<face>`` (m), the
+    #: energy budget (``energy_*``, J/m, see :func:`energy_budget_columns`), the collision
+    #: model's impulses (N s/m), ``particles_out``, one column per probe (pressure in Pa,
+    #: elevation in m) and method-specific columns. Empty for a run that wrote no row.
     timeseries: pd.DataFrame
 
     def snapshots(self):
+        """Iterate over the run's particle snapshots in time order.
+
+        Each snapshot is read from ``snapshots/NNNNNN.npz`` only when the iterator reaches it, so
+        a long run's snapshots need not fit in memory together.
+
+        Yields
+        ------
+        dict
+            ``t`` (float, s) and the per-particle arrays ``x``, ``y`` (m), ``vx``, ``vy`` (m/s),
+            ``rho`` (kg/m^3), ``p`` (Pa) and ``kind`` (0 fluid, 1 wall, 2 dummy wall layer, 3 a
+            fluid particle removed from the run, kept where it left).
+
+        Examples
+        --------
+        >>> import pcbench
+        >>> first = next(pcbench.load("runs/db").snapshots())
+        >>> first["t"], sorted(first)
+        (0.0, ['kind', 'p', 'rho', 't', 'vx', 'vy', 'x', 'y'])
+        """
         return iter_snapshots(self.out)
 
     @property
     def ok(self) -> bool:
+        """bool: True when the run reached ``t_end`` (manifest status ``"completed"``)."""
         return self.manifest["status"] == "completed"
 
     @property
     def killed(self) -> bool:
-        """The manifest says `running` but no process holds the folder: the run was killed
-        (SIGKILL, power loss) before it could finish its manifest."""
+        """bool: True when the run was killed before it could finish its manifest.
+
+        The manifest still says ``"running"`` but no process holds the folder's lock (SIGKILL,
+        power loss, an out-of-memory kill). :func:`resume` continues such a run from its latest
+        checkpoint.
+        """
         return self.manifest["status"] == "running" and not folder_in_use(self.out)
 
     @property
     def incomplete(self) -> bool:
-        """Stopped before t_end without going unstable (killed or interrupted): `resume` continues it."""
+        """bool: True when the run stopped before ``t_end`` without going unstable.
+
+        That is, killed or interrupted (status ``"running"`` or ``"interrupted"``): :func:`resume`
+        continues it. An unstable run is not incomplete in this sense: resuming would repeat it.
+        """
         return self.manifest["status"] in ("running", "interrupted")
 
 
 def resolve(case: str, method: str = "sph", **params) -> tuple:
-    """Validate all parameters (nothing is written). Returns (case, method module, values)."""
+    """Validate all parameters of a run without running it (nothing is written).
+
+    Parameters
+    ----------
+    case : str
+        Case name (see ``pcbench cases``), e.g. ``"dambreak"``.
+    method : str, optional
+        ``"sph"`` (default) or ``"mps"``.
+    **params
+        Case and method parameters by name, in the units ``pcbench params CASE`` lists; any not
+        given take the case's defaults. A method's ``scheme`` preset and ``c0_factor`` are
+        applied here.
+
+    Returns
+    -------
+    tuple
+        ``(case, method, values)``: the :class:`~pcbench.cases.base.Case` object, the method
+        module and the dict of every resolved parameter.
+
+    Raises
+    ------
+    pcbench.ParameterError
+        For an unknown case, method or parameter, a value out of range, or an inconsistent
+        combination (e.g. both ``c0`` and ``c0_factor``, or ``snapshot_dt < output_dt``).
+    """
     c = get_case(case)
     m = get_method(method)
     pset = c.param_set(m.PARAMS, method)
@@ -102,18 +207,47 @@ def _checkout_commit() -> str | None:
 
 
 def git_commit() -> str:
-    """The source commit (40 hex digits): the live checkout's HEAD when pcbench is imported from a
-    git checkout, else the commit recorded when _core was built, else "unknown"."""
+    """The source commit that the running pcbench was built from.
+
+    Returns
+    -------
+    str
+        40 hex digits: the live checkout's HEAD when pcbench is imported from a git checkout
+        (an editable install), else the commit recorded when the compiled core was built, else
+        ``"unknown"``.
+    """
     commit = _checkout_commit() or getattr(_core, "__git_commit__", "unknown")
     return commit if re.fullmatch(r"[0-9a-f]{40}", commit) else "unknown"
 
 
 def fluid_diagnostics(state: dict, rho0: float, g: float = 9.81, dp: float | None = None) -> dict:
-    """Largest density error, kinetic and potential energy (m g y, from y = 0) of the fluid in
-    the domain (per unit width): their sum against its start is the energy the scheme dissipated.
-    With dp, the particle order too: nn_p10 and nn_min, the tenth percentile and the least of the
-    fluid particles' nearest-fluid-neighbour distances, in dp (1 on the starting lattice; a
-    clumping distribution falls below it while the mean density still reads rho0)."""
+    """Density error, energies and particle order of the fluid in the domain.
+
+    The kinetic plus potential energy against its start is the energy the scheme dissipated
+    (see :func:`energy_budget_columns` for where it went).
+
+    Parameters
+    ----------
+    state : dict
+        Particle arrays of a solver state: ``kind``, ``rho`` (kg/m^3), ``vx``, ``vy`` (m/s),
+        ``mass`` (kg per metre of width), ``x``, ``y`` (m). Only fluid particles (kind 0) count.
+    rho0 : float
+        Reference density, kg/m^3.
+    g : float, optional
+        Gravitational acceleration, m/s^2.
+    dp : float, optional
+        Initial particle spacing, m. With it, the particle order is measured too.
+
+    Returns
+    -------
+    dict
+        ``max_density_error``: ``max abs(rho / rho0 - 1)`` (0 without fluid);
+        ``kinetic_energy``: ``sum m v^2 / 2``, J/m; ``potential_energy``: ``sum m g y`` from
+        ``y = 0``, J/m. With `dp` also ``nn_p10`` and ``nn_min``, the tenth percentile and the
+        least of the fluid particles' nearest-fluid-neighbour distances, in units of dp (1 on the
+        starting lattice; a clumping distribution falls below it while the mean density still
+        reads rho0); NaN without fluid.
+    """
     fl = state["kind"] == 0
     rho = state["rho"][fl]
     v2 = state["vx"][fl] ** 2 + state["vy"][fl] ** 2
@@ -129,12 +263,34 @@ def fluid_diagnostics(state: dict, rho0: float, g: float = 9.81, dp: float | Non
 
 
 def energy_budget_columns(budget: dict) -> dict:
-    """Timeseries columns of the core's energy budget (J per unit width, cumulative since t = 0):
-    energy_wall_work, the work of moving walls on the fluid; energy_<stage>, what each stage of
-    ENERGY_STAGES changed the fluid's mechanical energy (KE + PE) by (negative: took away);
-    energy_scheme_loss, what the pair terms and the time integration lost,
-    E(0) + the work and changes above - E(t). So E(t) = E(0) + energy_wall_work +
-    sum energy_<stage> - energy_scheme_loss holds on every row."""
+    """Timeseries columns of the core's energy budget.
+
+    All are in J per metre of width, cumulative since ``t = 0``, and on every row
+
+    ``E(t) = E(0) + energy_wall_work + sum(energy_<stage>) - energy_scheme_loss``
+
+    with ``E = KE + PE`` the fluid's mechanical energy.
+
+    Parameters
+    ----------
+    budget : dict
+        The solver's energy budget (``solver.energy_budget()``): ``wall_work``, one entry per
+        stage of :data:`pcbench.analysis.energy.STAGES` and ``scheme_loss``; missing entries read 0.
+
+    Returns
+    -------
+    dict
+        ``energy_wall_work``: the work of moving walls on the fluid; ``energy_<stage>``: what
+        each stage changed the fluid's mechanical energy by (negative: took energy away);
+        ``energy_scheme_loss``: what the pair terms and the time integration lost,
+        ``E(0)`` plus the work and changes above minus ``E(t)``.
+
+    Raises
+    ------
+    RuntimeError
+        When `budget` has a stage that :data:`~pcbench.analysis.energy.STAGES` does not list (it
+        would have no column).
+    """
     out = {"energy_wall_work": float(budget.get("wall_work", 0.0))}
     for name in ENERGY_STAGES:
         out[f"energy_{name}"] = float(budget.get(name, 0.0))
@@ -146,7 +302,18 @@ def energy_budget_columns(budget: dict) -> dict:
 
 
 def nearest_neighbour_distances(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """Each point's distance to its nearest other point (empty for fewer than two points)."""
+    """Each point's distance to its nearest other point.
+
+    Parameters
+    ----------
+    x, y : numpy.ndarray
+        Point coordinates, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        One distance per point (m); empty for fewer than two points.
+    """
     if x.size < 2:
         return np.empty(0)
     from scipy.spatial import cKDTree
@@ -158,7 +325,20 @@ def nearest_neighbour_distances(x: np.ndarray, y: np.ndarray) -> np.ndarray:
 # ---- the run folder ---------------------------------------------------------------------------
 
 def folder_in_use(out: Path) -> bool:
-    """A pcbench process is writing this run folder (it holds the folder's lock)."""
+    """Whether a pcbench process is writing this run folder.
+
+    Parameters
+    ----------
+    out : path-like
+        The run folder.
+
+    Returns
+    -------
+    bool
+        True when a live process holds the folder's advisory lock (``.pcbench.lock``). The
+        operating system drops the lock when that process dies, so a killed run's folder reads
+        False. Always False where advisory locks are unavailable.
+    """
     path = Path(out) / LOCK_FILE
     if not path.exists():
         return False
@@ -195,8 +375,24 @@ class _FolderLock:
 
 
 def check_run_folder(out: Path, overwrite: bool = False, field: str = "out") -> None:
-    """Refuse an `out` that cannot be a run folder (a file, a path under a file, a place without
-    write permission) or that already holds a run, unless `overwrite`. Writes nothing."""
+    """Check that `out` can take a new run; writes nothing.
+
+    Parameters
+    ----------
+    out : path-like
+        The intended run folder (it need not exist yet).
+    overwrite : bool, optional
+        Accept a folder that already holds a run (its outputs will be replaced).
+    field : str, optional
+        Parameter name that a :class:`~pcbench.ParameterError` reports.
+
+    Raises
+    ------
+    pcbench.ParameterError
+        When `out` is a file, lies under a file, is not writable, already holds a run (one of
+        ``RUN_OUTPUTS``) and `overwrite` is False, or is being written by another pcbench
+        process.
+    """
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise ParameterError(field, f"{out} is a file; allowed: a folder (new, or one without a run)")
@@ -218,8 +414,22 @@ def check_run_folder(out: Path, overwrite: bool = False, field: str = "out") -> 
 
 
 def create_run_folder(out: Path, overwrite: bool = False, field: str = "out") -> None:
-    """Make `out` (checked by check_run_folder); with `overwrite`, remove a previous run's outputs
-    (RUN_OUTPUTS), keeping any other file."""
+    """Create the run folder `out`, after the checks of :func:`check_run_folder`.
+
+    Parameters
+    ----------
+    out : pathlib.Path
+        The run folder; parent folders are created as needed.
+    overwrite : bool, optional
+        Remove a previous run's outputs (``RUN_OUTPUTS``) first; any other file stays.
+    field : str, optional
+        Parameter name that a :class:`~pcbench.ParameterError` reports.
+
+    Raises
+    ------
+    pcbench.ParameterError
+        As :func:`check_run_folder`, or when the folder cannot be created.
+    """
     check_run_folder(out, overwrite, field)
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -495,8 +705,60 @@ def _add_phases(a: dict, b: dict) -> dict:
 
 def run(case: str, method: str = "sph", out: str | os.PathLike | None = None, progress: bool = False,
         overwrite: bool = False, **params) -> RunResult:
-    """Run CASE with METHOD; every keyword is a case/method parameter (`pcbench params CASE`).
-    A folder that already holds a run is refused unless `overwrite` (its outputs are then replaced)."""
+    """Run a case with a method to its ``t_end`` and write the run folder.
+
+    All parameters are validated before anything is written. The run stops early, with its status
+    in the manifest, when it goes unstable (a non-finite value, a particle out of the domain,
+    too many particles lost, a density error beyond ``max_density_deviation``, an MPS pressure
+    solve that does not converge) or is interrupted (Ctrl-C); every row and snapshot up to then
+    is kept. Nothing is raised for an unstable or interrupted run: check :attr:`RunResult.ok`.
+
+    Parameters
+    ----------
+    case : str
+        Case name (``pcbench cases`` lists them), e.g. ``"dambreak"``, ``"sloshing"``,
+        ``"wavemaker"``.
+    method : str, optional
+        ``"sph"`` (weakly compressible SPH, the default) or ``"mps"``.
+    out : str or os.PathLike, optional
+        Run folder. A new folder (or one without a run) is created; None makes a temporary
+        folder named ``pcbench-<case>-*``.
+    progress : bool, optional
+        Show a progress bar (tqdm) on stderr.
+    overwrite : bool, optional
+        Accept a folder that already holds a run: its outputs (``RUN_OUTPUTS``) are replaced,
+        other files are kept.
+    **params
+        Case and method parameters by name, in SI units as ``pcbench params CASE`` lists them
+        (e.g. ``dp`` in m, ``t_end`` in s, ``c0`` in m/s); those not given take the case's
+        defaults.
+
+    Returns
+    -------
+    RunResult
+        The finished run folder: manifest, timeseries and snapshots.
+
+    Raises
+    ------
+    pcbench.ParameterError
+        For an unknown case, method or parameter, a value out of its range, an inconsistent
+        combination, or an `out` that cannot take the run (see :func:`check_run_folder`).
+
+    See Also
+    --------
+    resume : Continue a killed or interrupted run.
+    load : Open an existing run folder.
+
+    Examples
+    --------
+    >>> import pcbench
+    >>> result = pcbench.run("dambreak", method="sph", out="runs/db_sph", dp=0.02, t_end=0.1,
+    ...                      vtk=False)
+    >>> result.manifest["status"]
+    'completed'
+    >>> round(float(result.timeseries["front_x"].iloc[-1]), 3)   # front position, m
+    0.217
+    """
     c, m, v = resolve(case, method, **params)
     out = Path(out) if out is not None else Path(tempfile.mkdtemp(prefix=f"pcbench-{case}-"))
     check_run_folder(out, overwrite)
@@ -532,7 +794,27 @@ def run(case: str, method: str = "sph", out: str | os.PathLike | None = None, pr
 
 
 def check_resumable(out: str | os.PathLike, field: str = "out") -> dict:
-    """The manifest of a run folder that `resume` can continue; ParameterError saying why not."""
+    """Check that :func:`resume` can continue the run in `out`.
+
+    Parameters
+    ----------
+    out : str or os.PathLike
+        The run folder.
+    field : str, optional
+        Parameter name that a :class:`~pcbench.ParameterError` reports.
+
+    Returns
+    -------
+    dict
+        The folder's manifest.
+
+    Raises
+    ------
+    pcbench.ParameterError
+        Saying why not: no or unreadable ``manifest.json``, a completed or unstable run, a run
+        still being written by a live process, or no checkpoint (a run written with
+        ``checkpoint_dt = 0``, or one that stopped before its first checkpoint).
+    """
     import json
 
     out = Path(out)
@@ -561,9 +843,45 @@ def check_resumable(out: str | os.PathLike, field: str = "out") -> dict:
 
 
 def resume(out: str | os.PathLike, progress: bool = False) -> RunResult:
-    """Continue a killed or interrupted run from its latest checkpoint to t_end: the case and
-    solver are rebuilt from the manifest, rows and snapshots after the checkpoint are dropped,
-    and the output schedule goes on as in the uninterrupted run."""
+    """Continue a killed or interrupted run from its latest checkpoint to ``t_end``.
+
+    The case and solver are rebuilt from the manifest's parameters, rows and snapshots written
+    after the checkpoint are dropped, and the output schedule goes on as in the uninterrupted
+    run. The manifest records each resumption under ``resumed_from``, with a warning when the
+    pcbench version or source commit differs from the one the run started with (the
+    continuation then need not match an uninterrupted run bit for bit). A damaged latest
+    checkpoint is skipped in favour of the one before.
+
+    Parameters
+    ----------
+    out : str or os.PathLike
+        The run folder, written with ``checkpoint_dt`` > 0.
+    progress : bool, optional
+        Show a progress bar (tqdm) on stderr.
+
+    Returns
+    -------
+    RunResult
+        The run folder after the continuation.
+
+    Raises
+    ------
+    pcbench.ParameterError
+        When the run cannot be resumed (see :func:`check_resumable`), no checkpoint reads
+        back, or the checkpoint does not fit the case rebuilt from the manifest.
+
+    Examples
+    --------
+    >>> import pcbench
+    >>> r = pcbench.load("runs/sloshing")   # doctest: +SKIP
+    >>> r.killed                            # doctest: +SKIP
+    True
+    >>> pcbench.resume("runs/sloshing").ok  # doctest: +SKIP
+    True
+
+    Here ``runs/sloshing`` stands for a run written with ``checkpoint_dt`` > 0 and killed
+    mid-way.
+    """
     out = Path(out)
     manifest = check_resumable(out)
     c, m, v = resolve(manifest["case"], manifest["method"], **manifest["parameters"])
@@ -613,7 +931,33 @@ def _latest_readable_checkpoint(out: Path):
 
 
 def load(out: str | os.PathLike) -> RunResult:
-    """Open an existing run folder (also one whose run was killed: every row written up to then)."""
+    """Open an existing run folder.
+
+    Works for a run in any state, also one that was killed: the timeseries holds every row
+    written up to then.
+
+    Parameters
+    ----------
+    out : str or os.PathLike
+        The run folder.
+
+    Returns
+    -------
+    RunResult
+        Its manifest and timeseries (snapshots are read on demand).
+
+    Raises
+    ------
+    FileNotFoundError
+        When the folder holds no ``manifest.json``.
+
+    Examples
+    --------
+    >>> import pcbench
+    >>> r = pcbench.load("runs/db")
+    >>> r.manifest["case"], r.ok
+    ('dambreak', True)
+    """
     import json
 
     out = Path(out)

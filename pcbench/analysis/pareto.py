@@ -15,9 +15,35 @@ def _valid(cost: Sequence[float], error: Sequence[float]) -> list[int]:
 
 
 def pareto_front(cost: Sequence[float], error: Sequence[float]) -> list[int]:
-    """Indices of the points that no other point dominates (another point as cheap or cheaper and
-    as accurate or more, better in one of the two), ordered by cost. Of points equal in both, the
-    first is kept."""
+    """The Pareto front of (cost, error) points, both lower is better.
+
+    A point is on the front when no other point dominates it (is as cheap or cheaper and as
+    accurate or more, and better in one of the two). Points with a non-finite cost or error take
+    no part.
+
+    Parameters
+    ----------
+    cost : sequence of float
+        Cost of each point (e.g. wall seconds or particle-steps).
+    error : sequence of float
+        Error of each point against the reference.
+
+    Returns
+    -------
+    list of int
+        Indices of the front's points, ordered by cost. Of points equal in both, the first is
+        kept.
+
+    Raises
+    ------
+    ValueError
+        When `cost` and `error` differ in length.
+
+    Examples
+    --------
+    >>> pareto_front([1.0, 2.0, 3.0, 4.0], [0.3, 0.1, 0.2, float("nan")])
+    [0, 1]
+    """
     front, best = [], math.inf
     for i in sorted(_valid(cost, error), key=lambda i: (cost[i], error[i], i)):
         if error[i] < best:
@@ -27,7 +53,35 @@ def pareto_front(cost: Sequence[float], error: Sequence[float]) -> list[int]:
 
 
 def cheapest_within(cost: Sequence[float], error: Sequence[float], rel: float = 0.05) -> int:
-    """Index of the cheapest point whose error is at most (1 + rel) times the smallest error."""
+    """The cheapest point whose error is within a relative margin of the best one.
+
+    Parameters
+    ----------
+    cost : sequence of float
+        Cost of each point.
+    error : sequence of float
+        Error of each point.
+    rel : float, optional
+        Margin: the point's error may be at most ``(1 + rel)`` times the smallest error.
+
+    Returns
+    -------
+    int
+        Its index (of equal costs, the smaller error, then the first). Points with a non-finite
+        cost or error take no part.
+
+    Raises
+    ------
+    ValueError
+        When `rel` is negative, the lengths differ, or no point has a finite cost and error.
+
+    Examples
+    --------
+    >>> cheapest_within([1.0, 2.0, 3.0], [0.104, 0.1, 0.2], rel=0.05)
+    0
+    >>> cheapest_within([1.0, 2.0, 3.0], [0.104, 0.1, 0.2], rel=0.01)
+    1
+    """
     if rel < 0:
         raise ValueError(f"rel must be >= 0, got {rel}")
     valid = _valid(cost, error)

@@ -1,6 +1,12 @@
 """Sloshing runs against their experiments: the thesis tank's impact statistics, Faltinsen et al.
 (2000) elevation, SPHERIC Test 10 sensor-1 impacts. Shared by the acceptance tests and the report.
-The simulation is interpolated to the experiment's sample times, never the reverse."""
+The simulation is interpolated to the experiment's sample times, never the reverse.
+
+Constants: ``SPHERIC10_IMPACTS``, the nominal impact times of the stored SPHERIC Test 10 record
+(2.37, 4.07, 5.67 and 7.30 s); ``IMPACT_WINDOW`` = 0.6 s, the window around each nominal time
+in which a peak is sought; ``SPH_SMOOTH`` = 0.005 s, the moving mean applied to simulated
+pressure (acoustic noise of weakly compressible SPH).
+"""
 from __future__ import annotations
 
 import numpy as np
@@ -16,22 +22,77 @@ SPH_SMOOTH = 0.005                             # s: moving mean on simulated pre
 
 
 def thesis_impacts(ts, period: float, column: str = "P", skip_cycles: int = 1, smooth: float = SPH_SMOOTH):
-    """Per-cycle impact statistics of probe `column`, skipping the first cycles (start-up)."""
+    """Per-cycle impact statistics of a probe of a sloshing run, skipping the start-up.
+
+    Parameters
+    ----------
+    ts : pandas.DataFrame
+        The run's timeseries (``t`` and the probe's column).
+    period : float
+        Forcing period, s.
+    column : str, optional
+        The probe's column (pressure, Pa).
+    skip_cycles : int, optional
+        Cycles left out at the start.
+    smooth : float, optional
+        Width of the moving mean applied first, s.
+
+    Returns
+    -------
+    pcbench.analysis.impacts.ImpactStatistics
+        See :func:`pcbench.analysis.impacts.impact_statistics`.
+    """
     return impact_statistics(ts.t.to_numpy(), ts[column].to_numpy(), period, t_start=skip_cycles * period,
                              smooth=smooth)
 
 
 def density_error_after_start(ts, period: float, skip_cycles: int = 1) -> float:
-    """Largest fluid density error after the first cycles: the thesis tank starts impulsively
-    (X = A sin(w t) has velocity A w at t = 0), a water-hammer transient of rho c0 A w that a
-    weakly compressible fluid rings with for a fraction of a cycle."""
+    """Largest fluid density error after the first cycles.
+
+    The thesis tank starts impulsively (``X = A sin(w t)`` has velocity ``A w`` at t = 0), a
+    water-hammer transient of ``rho c0 A w`` that a weakly compressible fluid rings with for a
+    fraction of a cycle; the cycles skipped leave it out.
+
+    Parameters
+    ----------
+    ts : pandas.DataFrame
+        The run's timeseries (``t``, ``max_density_error``).
+    period : float
+        Forcing period, s.
+    skip_cycles : int, optional
+        Cycles left out at the start.
+
+    Returns
+    -------
+    float
+        The largest ``max_density_error`` (``abs(rho / rho0 - 1)``) from ``skip_cycles *
+        period`` on; NaN when no row is left.
+    """
     late = ts[ts.t >= skip_cycles * period]
     return float(late.max_density_error.max()) if len(late) else float("nan")
 
 
 def faltinsen_error(ts, column: str = "eta") -> dict:
-    """RMS of (simulated - measured) elevation at the experiment's times within the run, and the
-    experiment's largest |eta| over the same times."""
+    """The elevation of a ``sloshing_faltinsen`` run against Faltinsen et al. (2000).
+
+    The simulated elevation is interpolated linearly at the experiment's sample times within
+    the run.
+
+    Parameters
+    ----------
+    ts : pandas.DataFrame
+        The run's timeseries (``t`` and the gauge's column).
+    column : str, optional
+        The elevation gauge's column, m above the still level.
+
+    Returns
+    -------
+    dict
+        ``points``: experimental samples within the run; ``t_end``: the run's last time, s;
+        ``rms``: RMS of simulated minus measured elevation, m; ``max_abs_eta_exp``: the
+        experiment's largest ``abs(eta)`` over the same times, m; ``rms_rel``: ``rms`` over
+        ``max_abs_eta_exp``. NaN where no sample falls within the run.
+    """
     ref = load_reference(FALTINSEN).data
     t_end = float(ts.t.max())
     sel = ref[ref.t <= t_end]
@@ -44,8 +105,18 @@ def faltinsen_error(ts, column: str = "eta") -> dict:
 
 
 def spheric10_experiment():
-    """The stored sensor-1 record as its upper envelope (each row pair is a window minimum and
-    maximum of a 20 kHz record): times and window maxima."""
+    """The stored SPHERIC Test 10 sensor-1 record as its upper envelope.
+
+    Each row pair of the record is a window minimum and maximum of a 20 kHz record (about one
+    pair per 5 ms).
+
+    Returns
+    -------
+    t : numpy.ndarray
+        Mean time of each pair, s.
+    p : numpy.ndarray
+        The pair's maximum, Pa.
+    """
     d = load_reference(SPHERIC10).data
     n = len(d) // 2 * 2
     t = d.t.to_numpy()[:n].reshape(-1, 2).mean(axis=1)
@@ -54,8 +125,28 @@ def spheric10_experiment():
 
 
 def spheric10_impacts(ts, column: str = "P1", smooth: float = SPH_SMOOTH) -> list[dict]:
-    """Per impact of the experiment (within the run's time): experimental time, peak and impulse
-    beside the simulated ones (the simulated peak within +-IMPACT_WINDOW/2 of the experiment's)."""
+    """The impacts of a SPHERIC Test 10 run beside the experiment's.
+
+    For each nominal impact (``SPHERIC10_IMPACTS``) that the run covers with its window, the
+    experiment's peak within ``IMPACT_WINDOW / 2`` of the nominal time is found first; the
+    simulated peak is then sought within ``IMPACT_WINDOW / 2`` of the experimental peak's time.
+
+    Parameters
+    ----------
+    ts : pandas.DataFrame
+        The run's timeseries (``t`` and the sensor's column).
+    column : str, optional
+        The sensor's column, Pa.
+    smooth : float, optional
+        Width of the moving mean applied to the simulated pressure, s.
+
+    Returns
+    -------
+    list of dict
+        One per impact: ``t_exp``, ``peak_exp``, ``impulse_exp`` (s, Pa, Pa s) of the
+        experiment; ``t_sim``, ``peak_sim``, ``impulse_sim`` of the run; ``dt`` =
+        ``t_sim - t_exp``, s.
+    """
     te, pe = spheric10_experiment()
     t_end = float(ts.t.max())
     exp_rows = match_impacts(te, pe, [t for t in SPHERIC10_IMPACTS if t + 0.3 <= t_end], IMPACT_WINDOW)
@@ -70,6 +161,20 @@ def spheric10_impacts(ts, column: str = "P1", smooth: float = SPH_SMOOTH) -> lis
 
 
 def spheric10_summary(rows: list[dict]) -> dict:
+    """Summary of matched SPHERIC Test 10 impacts.
+
+    Parameters
+    ----------
+    rows : list of dict
+        From :func:`spheric10_impacts`.
+
+    Returns
+    -------
+    dict
+        ``impacts`` (count); with at least one impact also ``max_abs_dt``, the largest
+        ``abs(t_sim - t_exp)`` (s), and ``peak_rel_error`` and ``impulse_rel_error``, the mean
+        simulated over the mean measured peak and impulse, minus 1.
+    """
     if not rows:
         return {"impacts": 0}
     pe = np.mean([r["peak_exp"] for r in rows])
@@ -80,15 +185,50 @@ def spheric10_summary(rows: list[dict]) -> dict:
             "peak_rel_error": float(ps / pe - 1), "impulse_rel_error": float(is_ / ie - 1)}
 
 
-__all__ = ["density_error_after_start", "faltinsen_error", "moving_mean", "spheric10_experiment", "spheric10_impacts",
-           "spheric10_summary", "thesis_impacts"]
+__all__ = ["density_error_after_start", "faltinsen_error", "forced_response_noise", "moving_mean", "spheric10_experiment",
+           "spheric10_impacts", "spheric10_summary", "thesis_impacts"]
 
 
 def forced_response_noise(t, p, period: float, t_start: float, harmonics: int = 3) -> dict:
-    """How much of a forced signal (a wall probe under harmonic forcing) is noise: the least-squares
-    fit of a mean and the first `harmonics` harmonics of the forcing frequency 1/period over
-    t >= t_start, and what it leaves. amplitude: the first harmonic's; residual_rms: the rms of
-    p minus the fit; ratio = residual_rms / amplitude (0 for a clean periodic response)."""
+    """How much of a forced signal (a wall probe under harmonic forcing) is noise.
+
+    A mean and the first `harmonics` harmonics of the forcing frequency ``1 / period`` are fitted
+    by least squares over ``t >= t_start`` (non-finite samples left out); what the fit leaves is
+    the noise.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times, s.
+    p : array_like
+        The signal (e.g. pressure, Pa).
+    period : float
+        Forcing period, s.
+    t_start : float
+        Start of the fit, s.
+    harmonics : int, optional
+        Harmonics fitted.
+
+    Returns
+    -------
+    dict
+        ``amplitude``: the first harmonic's amplitude; ``residual_rms``: the RMS of p minus the
+        fit (both in the unit of `p`); ``ratio = residual_rms / amplitude`` (0 for a clean
+        periodic response, inf for a zero amplitude).
+
+    Raises
+    ------
+    ValueError
+        With fewer than ``2 harmonics + 2`` samples after `t_start`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(0.0, 10.0, 0.01)
+    >>> r = forced_response_noise(t, 3.0 * np.sin(2 * np.pi * t / 1.3), 1.3, t_start=1.0)
+    >>> round(r["amplitude"], 6), r["ratio"] < 1e-9
+    (3.0, True)
+    """
     t, p = np.asarray(t, float), np.asarray(p, float)
     keep = (t >= t_start) & np.isfinite(p)
     t, p = t[keep], p[keep]

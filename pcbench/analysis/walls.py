@@ -1,8 +1,8 @@
 """Wall diagnostics on the state at output time (numpy + a k-d tree, cheap next to a step):
 
-- crossed_walls: cumulative number of fluid particles ever found outside the tank's inner box
+- ``crossed_walls``: cumulative number of fluid particles ever found outside the tank's inner box
   (Geometry.inner_box), each particle counted once (thesis Fig. 24).
-- gap_<wall>: the fluid-wall gap (thesis Fig. 11, 28), in m. For each first-layer wall particle
+- ``gap_<wall>``: the fluid-wall gap (thesis Fig. 11, 28), in m. For each first-layer wall particle
   of a wall with fluid within 2h, the distance from the wall face to the nearest fluid particle
   centre (over fluid particles within 2h whose offset along the wall is at most dp), minus dp/2
   (the centre of a fluid particle touching the face sits dp/2 from it); averaged along the wall.
@@ -23,6 +23,29 @@ _FACES = {"left": (0, +1.0), "right": (0, -1.0), "bottom": (1, +1.0), "top": (1,
 
 
 class WallDiagnostics:
+    """The wall diagnostics of a case's geometry, kept between output times.
+
+    Parameters
+    ----------
+    geom : pcbench.cases.base.Geometry
+        The case's geometry; its ``inner_box`` (None: no diagnostics) and first-layer wall
+        particles are used.
+    dp : float
+        Particle spacing, m.
+    h : float
+        Smoothing length, m; fluid within 2h of a wall particle counts for its gap.
+    faces : tuple of str, optional
+        Faces whose gap is recorded: ``"left"``, ``"right"``, ``"bottom"``, ``"top"``.
+
+    Attributes
+    ----------
+    crossed : numpy.ndarray
+        Boolean per particle: found outside the inner box at some output time (checkpointed
+        with the run).
+    walls : dict
+        Face name to ``(wall particle indices, normal axis, normal sign into the fluid)``.
+    """
+
     def __init__(self, geom, dp: float, h: float, faces: tuple[str, ...] = ("left", "bottom", "right")):
         self.dp, self.radius = dp, 2.0 * h
         self.box = geom.inner_box
@@ -45,7 +68,21 @@ class WallDiagnostics:
                 self.walls[f] = (ids, axis, sign)
 
     def evaluate(self, state: dict, frame=None) -> dict:
-        """Diagnostics of `state`; `frame` (motion.Frame) maps lab positions to the tank's frame."""
+        """The wall diagnostics of a state (updates :attr:`crossed`).
+
+        Parameters
+        ----------
+        state : dict
+            Solver state: per-particle ``kind``, ``x``, ``y`` (m).
+        frame : pcbench.motion.Frame, optional
+            Maps lab positions to the tank's t = 0 frame (a moving tank); None for a fixed one.
+
+        Returns
+        -------
+        dict
+            ``crossed_walls`` (int, with an inner box) and ``gap_<face>`` (m, NaN when no part
+            of that wall is wet) for each recorded face.
+        """
         out: dict[str, float] = {}
         fl = state["kind"] == FLUID
         x, y = state["x"], state["y"]

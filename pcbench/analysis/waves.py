@@ -6,6 +6,18 @@ two or three gauges, and wave height decay along the flume. SI units throughout.
 are arrays (t, eta) with eta the free-surface elevation; the incident wave travels towards +x
 (away from the wave maker). Functions that need uniform sampling (FFT) interpolate a
 non-uniform t linearly onto a uniform grid with the same number of samples.
+
+``G`` = 9.81 m/s^2 is the default gravitational acceleration. The linear-theory functions
+accept scalars or arrays (broadcast together) and return a float for scalar input, an array
+otherwise.
+
+Examples
+--------
+>>> from pcbench.analysis import waves
+>>> round(waves.wavelength(1.0, 1.0), 3)          # T = 1 s, h = 1 m: deep water
+1.56
+>>> round(waves.stroke_for_height(0.1, 1.0, 1.0), 4)   # piston stroke for H = 0.1 m, m
+0.0503
 """
 from __future__ import annotations
 
@@ -91,10 +103,39 @@ def _parabolic_extremum(s, y, m, sign):
 
 # ------------------------------------------------------------------ linear wave theory
 def dispersion_wavenumber(T, h, g=G, tol=1e-14, max_iter=50):
-    """Wavenumber k [1/m] of linear waves of period T [s] in depth h [m]; arrays broadcast.
+    r"""Wavenumber of linear waves of a period in a depth.
 
-    Solves omega^2 = g k tanh(k h) (Airy 1845) by Newton on x = k h, from the explicit
-    start x0 = y / tanh(y^(3/4))^(2/3), y = omega^2 h / g (Fenton & McKee 1990).
+    Solves the dispersion relation :math:`\omega^2 = g k \tanh(k h)` (Airy 1845) by Newton
+    iteration on ``x = k h``, from the explicit start
+    ``x0 = y / tanh(y^(3/4))^(2/3)``, ``y = omega^2 h / g`` (Fenton & McKee 1990).
+
+    Parameters
+    ----------
+    T : float or array_like
+        Wave period, s.
+    h : float or array_like
+        Water depth, m (broadcast against `T`).
+    g : float, optional
+        Gravitational acceleration, m/s^2.
+    tol : float, optional
+        Relative tolerance on the Newton step.
+    max_iter : int, optional
+        Most Newton iterations.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Wavenumber k, 1/m.
+
+    Raises
+    ------
+    ValueError
+        When a period or depth is not positive.
+
+    Examples
+    --------
+    >>> round(dispersion_wavenumber(1.0, 1.0), 4)
+    4.0269
     """
     T, h = np.broadcast_arrays(np.asarray(T, dtype=float), np.asarray(h, dtype=float))
     if np.any(T <= 0) or np.any(h <= 0):
@@ -111,12 +152,47 @@ def dispersion_wavenumber(T, h, g=G, tol=1e-14, max_iter=50):
 
 
 def wavelength(T, h, g=G):
-    """Wavelength L = 2 pi / k [m] (linear dispersion, Airy 1845)."""
+    """Wavelength ``L = 2 pi / k`` of linear waves (Airy 1845).
+
+    Parameters
+    ----------
+    T : float or array_like
+        Wave period, s.
+    h : float or array_like
+        Water depth, m.
+    g : float, optional
+        Gravitational acceleration, m/s^2.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Wavelength, m.
+
+    Examples
+    --------
+    >>> wavelength([1.0, 2.0], 1.0).round(3)
+    array([1.56 , 5.215])
+    """
     return _out(2.0 * np.pi / np.asarray(dispersion_wavenumber(T, h, g)))
 
 
 def celerity(T, h, g=G):
-    """Phase speed c = omega / k [m/s] (Airy 1845)."""
+    """Phase speed ``c = omega / k`` of linear waves (Airy 1845).
+
+    Parameters
+    ----------
+    T : float or array_like
+        Wave period, s.
+    h : float or array_like
+        Water depth, m.
+    g : float, optional
+        Gravitational acceleration, m/s^2.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Phase speed, m/s.
+    """
     return _out(2.0 * np.pi / np.asarray(T, dtype=float) / np.asarray(dispersion_wavenumber(T, h, g)))
 
 
@@ -129,32 +205,115 @@ def _group_to_phase_ratio(kh):
 
 
 def group_velocity(T, h, g=G):
-    """Group velocity cg = n c [m/s], n = (1 + 2kh / sinh 2kh) / 2 (Rayleigh 1877)."""
+    """Group velocity ``cg = n c``, ``n = (1 + 2kh / sinh 2kh) / 2`` (Stokes 1876; Rayleigh 1877).
+
+    Parameters
+    ----------
+    T : float or array_like
+        Wave period, s.
+    h : float or array_like
+        Water depth, m.
+    g : float, optional
+        Gravitational acceleration, m/s^2.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Group velocity, m/s.
+
+    Examples
+    --------
+    >>> round(group_velocity(1.0, 1.0), 4)     # deep water: half the phase speed 1.5603
+    0.7842
+    """
     k = np.asarray(dispersion_wavenumber(T, h, g))
     return _out(_group_to_phase_ratio(k * np.asarray(h, dtype=float)) * np.asarray(celerity(T, h, g)))
 
 
 def biesel_height_to_stroke(kh):
-    """First-order piston wave maker transfer function H/S (Biesel & Suquet 1951):
+    r"""First-order piston wave maker transfer function H/S (Biesel & Suquet 1951).
 
-    H/S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh) (thesis eq. 61) = 4 sinh^2 kh / (sinh 2kh + 2kh)
-        = tanh(kh) / n,
-    the last form (n = cg / c) being overflow-free; H/S -> kh in shallow water, -> 2 in deep.
+    .. math::
+
+        \frac{H}{S} = \frac{2 (\cosh 2kh - 1)}{\sinh 2kh + 2kh}
+                    = \frac{4 \sinh^2 kh}{\sinh 2kh + 2kh}
+                    = \frac{\tanh kh}{n}
+
+    (thesis eq. 61), the last form (``n = cg / c``) being overflow-free; H/S tends to kh in
+    shallow water and to 2 in deep water.
+
+    Parameters
+    ----------
+    kh : float or array_like
+        Relative depth k h (wavenumber times depth), dimensionless.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        H/S, the wave height over the piston stroke (full excursion), dimensionless.
+
+    Examples
+    --------
+    >>> round(biesel_height_to_stroke(0.01), 4), round(biesel_height_to_stroke(10.0), 4)
+    (0.01, 2.0)
     """
     kh = np.asarray(kh, dtype=float)
     return _out(np.tanh(kh) / _group_to_phase_ratio(kh))
 
 
 def stroke_for_height(H, T, h, g=G):
-    """Piston stroke S [m] (full excursion, twice the amplitude) giving height H in depth h
-    (Biesel & Suquet 1951)."""
+    """Piston stroke that makes waves of a height (Biesel & Suquet 1951).
+
+    Parameters
+    ----------
+    H : float or array_like
+        Target wave height, m.
+    T : float or array_like
+        Wave period, s.
+    h : float or array_like
+        Water depth, m.
+    g : float, optional
+        Gravitational acceleration, m/s^2.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Stroke S (full excursion, twice the amplitude), m: ``H / (H/S)`` of
+        :func:`biesel_height_to_stroke`.
+
+    Examples
+    --------
+    >>> round(stroke_for_height(0.1, 1.0, 1.0), 4)
+    0.0503
+    """
     kh = np.asarray(dispersion_wavenumber(T, h, g)) * np.asarray(h, dtype=float)
     return _out(np.asarray(H, dtype=float) / np.asarray(biesel_height_to_stroke(kh)))
 
 
 def breaking_height(T, h, g=G):
-    """Limiting height H_b = 0.142 L tanh(kh) (Miche 1944); 0.142 L in deep water,
-    0.142 * 2 pi h = 0.89 h in shallow water."""
+    """Limiting wave height ``H_b = 0.142 L tanh(kh)`` (Miche 1944).
+
+    That is 0.142 L in deep water and ``0.142 2 pi h = 0.89 h`` in shallow water.
+
+    Parameters
+    ----------
+    T : float or array_like
+        Wave period, s.
+    h : float or array_like
+        Water depth, m.
+    g : float, optional
+        Gravitational acceleration, m/s^2.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Breaking height, m.
+
+    Examples
+    --------
+    >>> round(breaking_height(1.0, 1.0), 4)
+    0.2214
+    """
     k = np.asarray(dispersion_wavenumber(T, h, g))
     return _out(0.142 * 2.0 * np.pi / k * np.tanh(k * np.asarray(h, dtype=float)))
 
@@ -162,25 +321,52 @@ def breaking_height(T, h, g=G):
 # ------------------------------------------------------------------ zero up-crossing analysis
 @dataclass(frozen=True)
 class WaveStatistics:
-    """Zero up-crossing statistics; H_1_3 is the mean of the highest third of the waves and
-    T_1_3 the mean period of those same waves (likewise 1/10, 1/20; T_H_max of the highest)."""
+    """Zero up-crossing statistics of a gauge record (:func:`zero_up_crossing`).
+
+    Heights in m, periods and times in s; NaN for a record without a whole wave. ``H_1_3`` is
+    the mean of the highest third of the waves and ``T_1_3`` the mean period of those same
+    waves (likewise 1/10, 1/20); the highest fraction holds at least one wave.
+    """
+
+    #: Number of waves.
     n_waves: int
+    #: Largest wave height, m.
     H_max: float
+    #: Mean wave height, m.
     H_mean: float
+    #: Mean height of the highest third of the waves, m.
     H_1_3: float
+    #: Mean height of the highest tenth of the waves, m.
     H_1_10: float
+    #: Mean height of the highest twentieth of the waves, m.
     H_1_20: float
+    #: Period of the highest wave, s.
     T_H_max: float
+    #: Mean period, s.
     T_mean: float
+    #: Mean period of the highest third of the waves, s.
     T_1_3: float
+    #: Mean period of the highest tenth of the waves, s.
     T_1_10: float
+    #: Mean period of the highest twentieth of the waves, s.
     T_1_20: float
+    #: Height of each wave, in order, m.
     heights: np.ndarray
+    #: Period of each wave, in order, s.
     periods: np.ndarray
+    #: Times of the zero up-crossings that bound the waves (``n_waves + 1`` of them when there
+    #: is a wave).
     crossing_times: np.ndarray
 
     def as_dict(self) -> dict:
-        """Scalar statistics only."""
+        """The scalar statistics only (no arrays).
+
+        Returns
+        -------
+        dict
+            ``n_waves``, ``H_max``, ``H_mean``, ``H_1_3``, ``H_1_10``, ``H_1_20``, ``T_H_max``,
+            ``T_mean``, ``T_1_3``, ``T_1_10``, ``T_1_20``.
+        """
         return {k: getattr(self, k) for k in ("n_waves", "H_max", "H_mean", "H_1_3", "H_1_10",
                                               "H_1_20", "T_H_max", "T_mean", "T_1_3", "T_1_10",
                                               "T_1_20")}
@@ -191,10 +377,44 @@ def zero_up_crossing(t, eta, skip=0, demean=True, t_start=None, t_end=None, hyst
     """Individual waves between successive zero up-crossings (IAHR/PIANC 1986 definition).
 
     Crossing times are interpolated linearly; a wave's height is crest (max) minus trough (min)
-    between its two crossings, its period the crossing interval. With refine_extrema the
-    sampled crest and trough are refined by a three-point parabola. demean removes the
-    time-mean of eta over the window first; skip drops the first waves (start-up transient);
-    hysteresis [m] ignores crossings due to noise smaller than it. t may be non-uniform.
+    between its two crossings, its period the crossing interval. `t` may be non-uniform.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times, s, strictly increasing.
+    eta : array_like
+        Free-surface elevation, m.
+    skip : int, optional
+        Waves dropped at the start (start-up transient).
+    demean : bool, optional
+        Remove the time-mean of eta over the window first.
+    t_start, t_end : float, optional
+        The analysis window, s; default the whole record.
+    hysteresis : float, optional
+        m: a crossing counts only once eta has gone below ``-hysteresis`` and then above
+        ``+hysteresis``, so noise smaller than it makes no spurious waves.
+    refine_extrema : bool, optional
+        Refine the sampled crest and trough by a three-point parabola.
+
+    Returns
+    -------
+    WaveStatistics
+        Heights and periods of the waves and their statistics.
+
+    Raises
+    ------
+    ValueError
+        When `t` and `eta` differ in shape, `t` is not strictly increasing, or the window holds
+        fewer than 3 samples.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(0.0, 20.0, 0.01)
+    >>> st = zero_up_crossing(t, 0.05 * np.cos(2 * np.pi * t))
+    >>> st.n_waves, round(st.H_mean, 4), round(st.T_mean, 4)
+    (19, 0.1, 1.0)
     """
     t, (eta,) = _window(t, [eta], t_start, t_end)
     if demean:
@@ -238,13 +458,44 @@ def zero_up_crossing(t, eta, skip=0, demean=True, t_start=None, t_end=None, hyst
 
 # ------------------------------------------------------------------ wavelength
 def wavelength_from_profile(x, eta, demean=True, hysteresis=0.0, x_start=None, x_end=None):
-    """Wavelength [m] from a free-surface profile eta(x) (e.g. a snapshot's top surface).
+    """Wavelength from a free-surface profile eta(x) (e.g. a snapshot's top surface).
 
-    L = mean distance between successive zero crossings of the same kind, up- and
+    L is the mean distance between successive zero crossings of the same kind, up- and
     down-crossings pooled: L = (sum of first-to-last spans) / (number of intervals). Same-kind
     spacing does not depend on an offset of the mean level (the offset shifts up- and
     down-crossings in opposite directions), and pooling both kinds halves the weight of each
-    end point. Points are sorted by x; hysteresis [m] rejects noise crossings.
+    end point. Points are sorted by x first.
+
+    Parameters
+    ----------
+    x : array_like
+        Positions along the flume, m (any order).
+    eta : array_like
+        Elevation at those positions, m.
+    demean : bool, optional
+        Remove the mean level (weighted by x spacing) first.
+    hysteresis : float, optional
+        Noise band that a crossing must cross, m.
+    x_start, x_end : float, optional
+        The part of the profile used, m.
+
+    Returns
+    -------
+    float
+        Wavelength, m.
+
+    Raises
+    ------
+    ValueError
+        When the profile holds less than one wavelength, or fewer than 3 points (or repeated
+        x).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = np.linspace(0.0, 10.0, 1001)
+    >>> print(round(wavelength_from_profile(x, np.sin(2 * np.pi * x / 1.56)), 4))
+    1.56
     """
     x = np.asarray(x, dtype=float)
     eta = np.asarray(eta, dtype=float)
@@ -271,10 +522,41 @@ def _harmonic_phase(t, eta, omega):
 
 
 def first_harmonic_height(t, eta, T, t_start=None, t_end=None):
-    """Height 2 A of the first harmonic at the piston period T: the least-squares fit
-    eta ~ A cos(2 pi t / T - theta) + c over the window (whole periods are best). This is the
-    quantity of first-order theory (Biesel's H / S, thesis eq 61): unlike the zero up-crossing
-    crest-to-trough height it is not raised by free-surface noise or bound higher harmonics."""
+    """Height ``2 A`` of the first harmonic at the piston period.
+
+    ``A`` is from the least-squares fit ``eta ~ A cos(2 pi t / T - theta) + c`` over the
+    window (whole periods are best). This is the quantity of first-order theory (Biesel's H / S,
+    thesis eq 61): unlike the zero up-crossing crest-to-trough height it is not raised by
+    free-surface noise or bound higher harmonics.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times, s, strictly increasing.
+    eta : array_like
+        Elevation, m.
+    T : float
+        Piston (wave) period, s.
+    t_start, t_end : float, optional
+        The window, s.
+
+    Returns
+    -------
+    float
+        ``2 A``, m.
+
+    Raises
+    ------
+    ValueError
+        When the window holds less than one period (or fewer than 4 samples).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(0.0, 20.0, 0.01)
+    >>> round(first_harmonic_height(t, 0.05 * np.cos(2 * np.pi * t), 1.0), 4)
+    0.1
+    """
     t, (eta,) = _window(t, [eta], t_start, t_end)
     if t.size < 4 or t[-1] - t[0] < T:
         raise ValueError(f"the window holds less than one period T = {T:g} s")
@@ -285,24 +567,81 @@ def first_harmonic_height(t, eta, T, t_start=None, t_end=None):
 
 
 def spectral_height(t, eta, t_start=None, t_end=None):
-    """Spectral significant wave height H_m0 = 4 sqrt(m0) [m], m0 the (time-weighted) variance of
-    the demeaned elevation over the window (Goda 2000, Random Seas and Design of Maritime
-    Structures, 2.4): close to H1/3 for a narrow-banded sea and sqrt(2) H for a regular wave.
-    It counts no crossings, so surface noise and the broken, irregular train behind a breaking
-    wave raise it only by their variance."""
+    """Spectral significant wave height ``H_m0 = 4 sqrt(m0)``.
+
+    ``m0`` is the (time-weighted) variance of the demeaned elevation over the window (Goda
+    2000, Random Seas and Design of Maritime Structures, 2.4): ``H_m0`` is close to H1/3 for a
+    narrow-banded sea and ``sqrt(2) H`` for a regular wave. It counts no crossings, so surface
+    noise and the broken, irregular train behind a breaking wave raise it only by their
+    variance.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times, s, strictly increasing.
+    eta : array_like
+        Elevation, m.
+    t_start, t_end : float, optional
+        The window, s.
+
+    Returns
+    -------
+    float
+        ``H_m0``, m.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(0.0, 20.0, 0.01)
+    >>> round(spectral_height(t, 0.05 * np.cos(2 * np.pi * t)), 4)   # sqrt(2) H, H = 0.1 m
+    0.1414
+    """
     t, (eta,) = _window(t, [eta], t_start, t_end)
     dev = eta - _time_mean(t, eta)
     return float(4.0 * np.sqrt(_time_mean(t, dev * dev)))
 
 
 def phase_lag_wavelength(t, eta1, eta2, dx, T, L_guess=None, t_start=None, t_end=None):
-    """Wavelength [m] from the phase lag of the fundamental between two gauges, gauge 2 at
-    dx [m] downstream of gauge 1 (wave travelling from 1 to 2).
+    """Wavelength from the phase lag of the fundamental between two gauges.
 
-    Fits a cos(omega t) + b sin(omega t) + c at omega = 2 pi / T by least squares (any
-    sampling); for eta = A cos(omega t - k x) the lag is k dx, so L = 2 pi dx / lag. The lag is
-    taken in (0, 2 pi] (valid for dx < L) unless L_guess picks the 2 pi branch nearest to
-    2 pi dx / L_guess. A reflected wave biases the lag: use gauges in a progressive wave.
+    Fits ``a cos(omega t) + b sin(omega t) + c`` at ``omega = 2 pi / T`` by least squares (any
+    sampling); for ``eta = A cos(omega t - k x)`` the lag is ``k dx``, so
+    ``L = 2 pi dx / lag``. A reflected wave biases the lag: use gauges in a progressive wave.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times, s, strictly increasing.
+    eta1, eta2 : array_like
+        Elevation at gauge 1 and at gauge 2, m (the wave travels from 1 to 2).
+    dx : float
+        Distance of gauge 2 downstream of gauge 1, m.
+    T : float
+        Wave period, s.
+    L_guess : float, optional
+        Expected wavelength, m: picks the ``2 pi`` branch of the lag nearest to
+        ``2 pi dx / L_guess``. Without it the lag is taken in ``(0, 2 pi]`` (valid for dx < L).
+    t_start, t_end : float, optional
+        The window, s.
+
+    Returns
+    -------
+    float
+        Wavelength, m.
+
+    Raises
+    ------
+    ValueError
+        When the lag is not positive (check `dx` and `L_guess`), or for a bad window.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(0.0, 20.0, 0.01)
+    >>> k = 2 * np.pi / 1.5603
+    >>> eta1, eta2 = np.cos(2 * np.pi * t), np.cos(2 * np.pi * t - k * 0.4)
+    >>> round(phase_lag_wavelength(t, eta1, eta2, 0.4, 1.0), 4)
+    1.5603
     """
     t, (eta1, eta2) = _window(t, [eta1, eta2], t_start, t_end)
     omega = 2.0 * np.pi / T
@@ -321,32 +660,48 @@ def phase_lag_wavelength(t, eta1, eta2, dx, T, L_guess=None, t_start=None, t_end
 class ReflectionAnalysis:
     """Incident and reflected waves from gauge records.
 
-    H_incident = sqrt(8 m0_incident): the height of the regular wave carrying the band's
-    energy (equals 2 a for a regular wave of amplitude a; for an irregular sea the spectral
-    height is Hm0 = 4 sqrt(m0)). Kr = sqrt(m0_reflected / m0_incident) = H_reflected / H_incident.
-    Z_* are complex amplitudes per frequency: eta_I(x, t) = Re[Z_incident exp(i(omega t - k x))],
-    eta_R(x, t) = Re[Z_reflected exp(i(omega t + k x))], x from the first gauge; with a decay
-    rate delta [1/m] the incident amplitude carries exp(-delta x), the reflected exp(+delta x),
-    both referred to the first gauge.
+    Returned by :func:`goda_suzuki`, :func:`mansard_funke` and :func:`separate_waves`.
+    ``H_incident = sqrt(8 m0_incident)`` is the height of the regular wave carrying the band's
+    energy (equal to 2 a for a regular wave of amplitude a; for an irregular sea the spectral
+    height is ``Hm0 = 4 sqrt(m0)``, see :attr:`Hm0_incident`).
+    ``Kr = sqrt(m0_reflected / m0_incident) = H_reflected / H_incident``. The complex amplitudes
+    per frequency give ``eta_I(x, t) = Re[Z_incident exp(i (omega t - k x))]`` and
+    ``eta_R(x, t) = Re[Z_reflected exp(i (omega t + k x))]``, x from the first gauge; with a
+    decay rate delta (1/m) the incident amplitude carries ``exp(-delta x)``, the reflected
+    ``exp(+delta x)``, both referred to the first gauge.
     """
+
+    #: Energy-based height of the incident wave over the band, ``sqrt(8 m0_incident)``, m.
     H_incident: float
+    #: Energy-based height of the reflected wave over the band, ``sqrt(8 m0_reflected)``, m.
     H_reflected: float
+    #: Reflection coefficient ``H_reflected / H_incident`` (NaN without incident energy).
     Kr: float
+    #: Variance of the incident elevation over the band, m^2.
     m0_incident: float
+    #: Variance of the reflected elevation over the band, m^2.
     m0_reflected: float
+    #: The analysis band ``(f_low, f_high)``, Hz.
     f_band: tuple
+    #: The FFT frequencies used, Hz.
     frequencies: np.ndarray
+    #: Complex amplitude of the incident wave per frequency, m.
     Z_incident: np.ndarray
+    #: Complex amplitude of the reflected wave per frequency, m.
     Z_reflected: np.ndarray
+    #: Frequencies of the band left out because the gauge spacing cannot resolve them, Hz.
     skipped_frequencies: np.ndarray
+    #: Decay rate used, 1/m.
     decay: float = 0.0
 
     @property
     def Hm0_incident(self) -> float:
+        """float: Spectral height ``4 sqrt(m0_incident)`` of the incident wave, m."""
         return float(4.0 * np.sqrt(self.m0_incident))
 
     @property
     def Hm0_reflected(self) -> float:
+        """float: Spectral height ``4 sqrt(m0_reflected)`` of the reflected wave, m."""
         return float(4.0 * np.sqrt(self.m0_reflected))
 
 
@@ -446,24 +801,93 @@ def _separate(t, etas, xs, h, f_band, T, t_start, t_end, g, singular_margin, dec
 
 def goda_suzuki(t, eta1, eta2, dx, h, f_band=None, T=None, t_start=None, t_end=None, g=G,
                 singular_margin=0.1) -> ReflectionAnalysis:
-    """Incident and reflected waves from two gauges dx [m] apart (gauge 2 downstream), depth h
-    (Goda & Suzuki 1976; recommended 0.05 < dx / L < 0.45).
+    """Incident and reflected waves from two gauges (Goda & Suzuki 1976).
 
-    FFT over the window [t_start, t_end]; T (regular wave) trims the window to an integer
-    number of periods and centres the band on 1/T; f_band (Hz) defaults to 0.5-1.5 times the
-    peak frequency. Heights and Kr are energy-based over the band (see ReflectionAnalysis).
-    For a regular wave give T (or a window of whole periods): otherwise its energy leaks into
-    neighbouring bins, which are separated with their own k, and Kr is biased (by ~0.1 for a
-    25-period record).
+    FFT over the window ``[t_start, t_end]``; the two gauge spectra are split per frequency
+    into incident and reflected components. Heights and Kr are energy-based over the band (see
+    :class:`ReflectionAnalysis`). For a regular wave give `T` (or a window of whole periods):
+    otherwise its energy leaks into neighbouring bins, which are separated with their own k,
+    and Kr is biased (by about 0.1 for a 25-period record).
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times, s, strictly increasing (resampled onto a uniform grid if not uniform).
+    eta1, eta2 : array_like
+        Elevation at gauge 1 and gauge 2, m.
+    dx : float
+        Gauge spacing, m, gauge 2 downstream (recommended ``0.05 < dx / L < 0.45``).
+    h : float
+        Water depth, m.
+    f_band : tuple of float, optional
+        Analysis band ``(f_low, f_high)``, Hz; default 0.5 to 1.5 times the peak frequency
+        (``1 / T`` with `T`).
+    T : float, optional
+        Period of a regular wave, s: trims the window to a whole number of periods and centres
+        the band on ``1 / T``.
+    t_start, t_end : float, optional
+        The window, s.
+    g : float, optional
+        Gravitational acceleration, m/s^2.
+    singular_margin : float, optional
+        Frequencies whose incident and reflected basis vectors are within
+        ``cos(singular_margin pi)`` of parallel (gauge spacing near a multiple of L/2) are
+        skipped.
+
+    Returns
+    -------
+    ReflectionAnalysis
+        Incident and reflected heights, Kr and the amplitudes per frequency.
+
+    Raises
+    ------
+    ValueError
+        For a bad window, one shorter than `T`, or no resolvable frequency in the band.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(0.0, 20.0, 0.01)
+    >>> k = 2 * np.pi / 1.5603                     # T = 1 s, h = 1 m
+    >>> def eta(x):                                # H = 0.1 m, Kr = 0.2
+    ...     return 0.05 * np.cos(2 * np.pi * t - k * x) + 0.01 * np.cos(2 * np.pi * t + k * x)
+    >>> r = goda_suzuki(t, eta(0.0), eta(0.4), 0.4, 1.0, T=1.0)
+    >>> round(r.H_incident, 4), round(r.Kr, 4)
+    (0.1, 0.2)
     """
     return _separate(t, [eta1, eta2], [0.0, dx], h, f_band, T, t_start, t_end, g, singular_margin)
 
 
 def mansard_funke(t, eta1, eta2, eta3, x1, x2, x3, h, f_band=None, T=None, t_start=None,
                   t_end=None, g=G, singular_margin=0.1) -> ReflectionAnalysis:
-    """Incident and reflected waves from three gauges at x1, x2, x3 [m], by least squares per
-    frequency (Mansard & Funke 1980; recommended x12 = L/10, L/6 < x13 < L/3, x13 != L/5,
-    3L/10). Window, band and heights as in goda_suzuki."""
+    """Incident and reflected waves from three gauges, by least squares per frequency.
+
+    Mansard & Funke (1980); recommended spacings ``x12 = L/10`` and ``L/6 < x13 < L/3`` with
+    ``x13`` neither ``L/5`` nor ``3L/10``. Window, band and heights as in :func:`goda_suzuki`.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times, s.
+    eta1, eta2, eta3 : array_like
+        Elevation at the three gauges, m.
+    x1, x2, x3 : float
+        Gauge positions, m (increasing downstream); results refer to `x1`.
+    h : float
+        Water depth, m.
+    f_band, T, t_start, t_end, g, singular_margin
+        As in :func:`goda_suzuki`.
+
+    Returns
+    -------
+    ReflectionAnalysis
+        Incident and reflected heights, Kr and the amplitudes per frequency.
+
+    Raises
+    ------
+    ValueError
+        As :func:`goda_suzuki`.
+    """
     x0 = float(x1)
     return _separate(t, [eta1, eta2, eta3], [0.0, x2 - x0, x3 - x0], h, f_band, T, t_start,
                      t_end, g, singular_margin)
@@ -471,14 +895,54 @@ def mansard_funke(t, eta1, eta2, eta3, x1, x2, x3, h, f_band=None, T=None, t_sta
 
 def separate_waves(t, etas, xs, h, decay=0.0, f_band=None, T=None, t_start=None, t_end=None,
                       g=G, singular_margin=0.1) -> ReflectionAnalysis:
-    """Incident and reflected waves from P >= 2 gauges at xs [m] by least squares per frequency
-    (Mansard & Funke 1980 for any number of gauges; more gauges average out the noise of a
-    numerical flume: at dp 0.02 two gauges read Kr 0.055 where five read 0.016). decay [1/m]:
-    both waves lose amplitude at that rate along their direction of travel (complex wavenumber
-    k - i decay); 'fit' takes the rate that minimises the residual (P >= 3). Ignoring a decay,
-    a height loss eps between two gauges k dx apart reads as a reflection of about
-    eps / (2 sin k dx), with no reflector at all. Window, band and heights as in goda_suzuki,
-    referred to xs[0]; the rate used is in the result (decay)."""
+    """Incident and reflected waves from two or more gauges, by least squares per frequency.
+
+    Mansard & Funke (1980) for any number of gauges; more gauges average out the noise of a
+    numerical flume (at dp 0.02 two gauges read Kr 0.055 where five read 0.016). Ignoring a
+    decay, a height loss ``eps`` between two gauges ``k dx`` apart reads as a reflection of
+    about ``eps / (2 sin k dx)``, with no reflector at all. Window, band and heights as in
+    :func:`goda_suzuki`, referred to ``xs[0]``.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times, s.
+    etas : sequence of array_like
+        Elevation at each gauge, m.
+    xs : array_like
+        Gauge positions, m, one per record.
+    h : float
+        Water depth, m.
+    decay : float or {'fit'}, optional
+        Decay rate, 1/m: both waves lose amplitude at that rate along their direction of travel
+        (complex wavenumber ``k - i decay``). ``'fit'`` takes the rate that minimises the
+        residual (three or more gauges).
+    f_band, T, t_start, t_end, g, singular_margin
+        As in :func:`goda_suzuki`.
+
+    Returns
+    -------
+    ReflectionAnalysis
+        With the rate used in ``decay``.
+
+    Raises
+    ------
+    ValueError
+        When the records and positions differ in number, `decay` is a string other than
+        ``'fit'``, ``'fit'`` is asked with fewer than three gauges, or as :func:`goda_suzuki`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(0.0, 20.0, 0.01)
+    >>> k = 2 * np.pi / 1.5603
+    >>> xs = [0.0, 0.3, 0.7, 1.1]
+    >>> etas = [0.05 * np.cos(2 * np.pi * t - k * x) + 0.01 * np.cos(2 * np.pi * t + k * x)
+    ...         for x in xs]
+    >>> r = separate_waves(t, etas, xs, 1.0, T=1.0)
+    >>> round(r.H_incident, 4), round(r.Kr, 4), r.decay
+    (0.1, 0.2, 0.0)
+    """
     xs = np.asarray(xs, dtype=float)
     if len(etas) != xs.size:
         raise ValueError("one gauge record per position")
@@ -488,37 +952,91 @@ def separate_waves(t, etas, xs, h, decay=0.0, f_band=None, T=None, t_start=None,
 # ------------------------------------------------------------------ decay along the flume
 @dataclass(frozen=True)
 class HeightDecay:
-    """Fit of wave height along the flume, referred to x_ref.
+    """Fit of wave height along the flume, referred to `x_ref` (:func:`height_decay`).
 
-    exponential: H(x) = H0 exp(-rate (x - x_ref)), rate [1/m];
-    linear:      H(x) = H0 (1 - rate (x - x_ref)), rate [1/m] relative to H0.
+    - exponential: ``H(x) = H0 exp(-rate (x - x_ref))``, rate in 1/m;
+    - linear: ``H(x) = H0 (1 - rate (x - x_ref))``, rate in 1/m relative to H0.
     """
+
+    #: ``"exponential"`` or ``"linear"``.
     model: str
+    #: Height at `x_ref`, m.
     H0: float
+    #: Decay rate, 1/m.
     rate: float
+    #: Reference position, m.
     x_ref: float
 
     def height_at(self, x):
+        """The fitted height at positions.
+
+        Parameters
+        ----------
+        x : float or array_like
+            Positions, m.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            H(x), m.
+        """
         d = np.asarray(x, dtype=float) - self.x_ref
         if self.model == "exponential":
             return _out(self.H0 * np.exp(-self.rate * d))
         return _out(self.H0 * (1.0 - self.rate * d))
 
     def fraction_lost(self, distance):
-        """Relative height loss 1 - H(x_ref + distance) / H0 over a distance [m]."""
+        """Relative height loss ``1 - H(x_ref + distance) / H0`` over a distance.
+
+        Parameters
+        ----------
+        distance : float or array_like
+            Distance from `x_ref`, m.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            The loss, dimensionless.
+        """
         return _out(1.0 - np.asarray(self.height_at(self.x_ref + np.asarray(distance, dtype=float))) / self.H0)
 
     @property
     def fraction_per_metre(self) -> float:
+        """float: Relative height loss over the first metre from `x_ref`."""
         return float(self.fraction_lost(1.0))
 
 
 def height_decay(x_positions, heights, model="exponential", x_ref=None) -> HeightDecay:
-    """Least-squares fit of wave heights measured at gauges x_positions [m].
+    """Least-squares fit of wave heights measured at gauges along the flume.
 
-    exponential: straight line through ln H (viscous boundary-layer damping gives an
-    exponential decay, Hunt 1952); linear: straight line through H. x_ref defaults to the
-    first gauge.
+    Parameters
+    ----------
+    x_positions : array_like
+        Gauge positions, m.
+    heights : array_like
+        Wave height at each gauge, m.
+    model : {'exponential', 'linear'}, optional
+        ``'exponential'``: a straight line through ln H (viscous boundary-layer damping gives
+        an exponential decay, Hunt 1952); ``'linear'``: a straight line through H.
+    x_ref : float, optional
+        Reference position, m; default the first gauge.
+
+    Returns
+    -------
+    HeightDecay
+        The fit.
+
+    Raises
+    ------
+    ValueError
+        With fewer than two (x, H) pairs or unequal lengths, a non-positive height for the
+        exponential fit, or an unknown model.
+
+    Examples
+    --------
+    >>> d = height_decay([4.0, 6.0, 8.0], [0.1, 0.09, 0.081])
+    >>> round(d.rate, 5), round(d.fraction_lost(2.0), 4)
+    (0.05268, 0.1)
     """
     x = np.asarray(x_positions, dtype=float)
     H = np.asarray(heights, dtype=float)

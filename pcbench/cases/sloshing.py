@@ -43,6 +43,31 @@ def _probe_param(default: str) -> Param:
 
 
 class Sloshing(Case):
+    """A closed rectangular tank, partly filled, moved as a rigid body: impacts on the side wall.
+
+    Source: thesis sections 3.2 and 4.3 (the thesis' tank). The tank sways along x or rolls
+    about a pivot, harmonically (with an optional ramp) and/or by a measured record; the wall
+    probes move with it. The first natural period of the default tank,
+    ``2 pi / sqrt(g k tanh(k d))`` with ``k = pi / l``, is 1.19 s, so the 1.3 s forcing is near
+    resonance. See the module docstring for the placement of probe P.
+
+    Key parameters (defaults):
+
+    - ``tank_length`` 0.6 m, ``tank_height`` 0.3 m (closed by a lid), ``depth`` 0.1175 m;
+    - ``dp`` 0.0025 m (11,280 fluid particles), ``t_end`` 12 s, ``output_dt`` 0.002 s;
+    - ``motion`` ``"sway"`` or ``"roll"``; ``amplitude`` 0.05 (m for sway, degrees for roll);
+      ``period`` 1.3 s; ``phase`` (deg) in ``d = A (sin(2 pi t / T + phase) - sin(phase))``;
+      ``ramp_periods``; ``pivot_x``, ``pivot_y`` (m, roll pivot in the tank frame; ``pivot_x``
+      < 0 is the centre of the bottom);
+    - ``motion_table`` (a CSV record, t in s and the displacement in m or the angle in deg) and
+      ``motion_table_scale``;
+    - ``lid_collision_a`` (dp) and ``lid_collision_b``: the lid's collision model (eq 35);
+    - ``probes``: ``P`` on the left wall at the still-water level, y = 0.1175 m, and
+      ``P_fluid`` in the fluid beside it, both moving with the tank;
+    - SPH: ``alpha`` 0.1, ``c0`` 50 m/s, Adami walls, collision model a 0.92, b 0.2; MPS:
+      ``nu`` 1e-6 m^2/s.
+    """
+
     name = "sloshing"
     description = "sloshing tank under sway or roll: impact pressure on the side wall (thesis 3.2, 4.3)"
     case_params = [
@@ -79,6 +104,20 @@ class Sloshing(Case):
                        "mps": {"nu": 1e-6}}
 
     def validate(self, v: dict) -> None:
+        """Check the fill, the resolution, the probes and the motion record.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Raises
+        ------
+        pcbench.ParameterError
+            When the fill exceeds the tank, dp does not resolve the tank or the depth, a probe
+            lies outside the tank or names a wall group other than ``tank`` or ``lid``, or the
+            motion table cannot be read.
+        """
         require_fits(v, "depth", "tank_height", "the fill depth")
         require_resolved(v, "tank_length", "depth")
         require_probes_in_tank(v["probes"], v["tank_length"], v["tank_height"])
@@ -90,7 +129,25 @@ class Sloshing(Case):
             self.motion_record(v)  # read and check it now, before anything runs
 
     def motion_record(self, v: dict):
-        """(t, value) of the motion table: metres for sway, radians for roll (scaled)."""
+        """The motion table, read and scaled.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values (``motion_table``, ``motion_table_scale``, ``motion``).
+
+        Returns
+        -------
+        t : numpy.ndarray
+            Times, s.
+        value : numpy.ndarray
+            Displacement in m (sway) or angle in rad (roll), times ``motion_table_scale``.
+
+        Raises
+        ------
+        pcbench.ParameterError
+            When the table cannot be read or has fewer than two columns.
+        """
         df = read_motion_record(v["motion_table"])
         path = df.attrs["path"]
         if df.shape[1] < 2:
@@ -102,6 +159,19 @@ class Sloshing(Case):
         return t, val
 
     def motion(self, v: dict):
+        """The tank's rigid motion: the harmonic part plus the recorded one.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Returns
+        -------
+        _core.WallMotion
+            About the pivot (the centre of the bottom unless ``pivot_x`` >= 0), built by
+            :func:`pcbench.motion.wall_motion`.
+        """
         L = v["tank_length"]
         pivot = (L / 2 if v["pivot_x"] < 0 else v["pivot_x"], v["pivot_y"])
         harmonics, tables = [], []
@@ -116,6 +186,21 @@ class Sloshing(Case):
         return wall_motion(pivot, harmonics, tables)
 
     def build(self, v: dict) -> Geometry:
+        """The fluid and the closed tank, two wall groups moving together.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Returns
+        -------
+        Geometry
+            Wall groups ``"tank"`` (floor and sides) and ``"lid"``, both with the tank's motion;
+            the domain is the box swept by the moving tank up to ``t_end``; the frame group is
+            ``"tank"``. ``extra`` holds the depth and tank length on the lattice (m) and, with
+            the collision model on, the lid's collision settings.
+        """
         from .. import _core
 
         dp, layers = v["dp"], v["wall_layers"]
@@ -148,14 +233,42 @@ class Sloshing(Case):
                         frame_group="tank", gauge_range=(0.0, H))
 
     def diagnostics(self, v: dict, geom: Geometry, state: dict) -> dict:
+        """No columns of its own: the probes and wall diagnostics say what the tank does.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+        geom : Geometry
+            The geometry of :meth:`build`.
+        state : dict
+            Solver state (per-particle arrays).
+
+        Returns
+        -------
+        dict
+            Empty.
+        """
         return {}
 
     accuracy_defaults = {"t_end": 6.0}    # four periods of the thesis tank: three impacts after start-up
     primary_metric = "impact_period_error"
 
     def characteristic_velocity(self, v: dict) -> float:
-        """max(sqrt(g h), the tank's peak speed): A w for sway, theta w times the distance from the
-        pivot to a top corner for roll (a recorded motion: sqrt(g h) alone)."""
+        """The larger of ``sqrt(g h)`` and the tank's peak speed.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Returns
+        -------
+        float
+            ``max(sqrt(g h), u_tank)`` in m/s, ``u_tank = A w`` for sway and ``theta w`` times the
+            distance from the pivot to a top corner for roll (``w = 2 pi / period``); with a
+            recorded motion ``sqrt(g h)`` alone.
+        """
         u = math.sqrt(v["g"] * v["depth"])
         w = 2.0 * math.pi / v["period"]
         if v["amplitude"] > 0 and not v["motion_table"]:
@@ -166,8 +279,24 @@ class Sloshing(Case):
         return u
 
     def error_metrics(self, v: dict, ts, manifest: dict) -> dict:
-        """impact_period_error: |period of the impacts on probe P / forcing period - 1| after the
-        first cycle (NaN without a probe P or with fewer than two impacts after it)."""
+        """The period of the impacts on probe P against the forcing period.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values of the run.
+        ts : pandas.DataFrame
+            The run's timeseries (column ``P``, Pa).
+        manifest : dict
+            The run's manifest (unused).
+
+        Returns
+        -------
+        dict
+            ``impact_period_error``: ``abs(T_impacts / period - 1)`` after the first cycle,
+            ``T_impacts`` from :func:`pcbench.analysis.sloshing.thesis_impacts`; NaN without a
+            probe P or for a run shorter than three periods.
+        """
         from ..analysis.sloshing import thesis_impacts
         if "P" not in ts or float(ts["t"].max()) < 3.0 * v["period"]:
             return {"impact_period_error": float("nan")}
@@ -176,8 +305,22 @@ class Sloshing(Case):
 
 
 class SloshingFaltinsen(Sloshing):
-    """Faltinsen et al. (2000), J. Fluid Mech. 407: sway from rest, elevation 0.05 m from the left
-    wall (see the module docstring)."""
+    """Sloshing under sway from rest: the free-surface elevation near the left wall.
+
+    Source: Faltinsen, Rognebakke, Lukovsky & Timokha (2000), J. Fluid Mech. 407, 201-234
+    (Fig. 7, digitised as in PySPH), with the tank height as PySPH sets it up. The motion
+    ``d = A (cos w t - 1)`` (``phase`` 90 deg) starts from rest, as the stored experiment's
+    header gives the velocity ``-A w sin w t``.
+
+    Key parameters (defaults):
+
+    - ``tank_length`` 1.73 m, ``tank_height`` 1.15 m, ``depth`` 0.6 m;
+    - sway ``amplitude`` A = 0.032 m, ``period`` 1.3 s, ``phase`` 90 deg;
+    - ``dp`` 0.01 m, ``t_end`` 10 s, ``output_dt`` 0.01 s;
+    - ``probes``: elevation gauge ``eta`` 0.05 m from the left wall (m above the still level
+      0.6 m, moving with the tank) and ``P_left`` on the left wall at y = 0.6 m (Pa);
+    - SPH: ``alpha`` 0.05, ``c0`` 30 m/s, Adami walls, collision model a 0.92, b 0.2.
+    """
 
     name = "sloshing_faltinsen"
     description = "sloshing, Faltinsen et al. (2000): elevation 0.05 m from the left wall vs experiment"
@@ -191,8 +334,25 @@ class SloshingFaltinsen(Sloshing):
     primary_metric = "elevation_rms_error"
 
     def error_metrics(self, v: dict, ts, manifest: dict) -> dict:
-        """elevation_rms_error: RMS of (simulated - measured) elevation at gauge eta over the
-        experiment's times within the run, relative to the experiment's largest |eta| there."""
+        """The elevation at gauge ``eta`` against the experiment.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values of the run.
+        ts : pandas.DataFrame
+            The run's timeseries (column ``eta``, m).
+        manifest : dict
+            The run's manifest (unused).
+
+        Returns
+        -------
+        dict
+            ``elevation_rms_error``: the RMS of simulated minus measured elevation over the
+            experiment's times within the run, relative to the experiment's largest
+            ``abs(eta)`` there (:func:`pcbench.analysis.sloshing.faltinsen_error`); NaN
+            without the gauge.
+        """
         from ..analysis.sloshing import faltinsen_error
         if "eta" not in ts:
             return {"elevation_rms_error": float("nan")}
@@ -200,8 +360,22 @@ class SloshingFaltinsen(Sloshing):
 
 
 class SloshingSpheric10(Sloshing):
-    """SPHERIC Benchmark Test 10, water, lateral impact (Souto-Iglesias et al. 2015): roll record
-    about the centre of the bottom, sensor 1 on the left wall at z = 0.093 m."""
+    """SPHERIC Benchmark Test 10, water, lateral impact: sensor-1 pressure under a measured roll.
+
+    Source: Souto-Iglesias et al. (2015), SPHERIC Test 10. The tank rolls about the centre of its
+    bottom by the measured roll record, taken as a counter-clockwise angle
+    (``motion_table_scale`` = +1; the module docstring says why).
+
+    Key parameters (defaults):
+
+    - ``tank_length`` 0.900 m, ``tank_height`` 0.508 m, ``depth`` 0.093 m;
+    - ``motion`` ``"roll"``, ``amplitude`` 0, ``motion_table``
+      ``sloshing_roll_spheric10.csv`` (reference data);
+    - ``dp`` 0.003 m, ``t_end`` 7.6 s, ``output_dt`` 0.001 s;
+    - ``probes``: ``P1`` (sensor 1) on the left wall at z = 0.093 m, ``P1_fluid`` in the fluid
+      beside it (Pa), and gauge ``eta_left`` 0.05 m from the left wall (m);
+    - SPH: ``alpha`` 0.05, ``c0`` 20 m/s, Adami walls, collision model a 0.92, b 0.2.
+    """
 
     name = "sloshing_spheric10"
     description = "sloshing, SPHERIC Test 10 (water, lateral impact): sensor-1 pressure vs experiment"
@@ -219,10 +393,27 @@ class SloshingSpheric10(Sloshing):
     primary_metric = "impact_peak_error"
 
     def error_metrics(self, v: dict, ts, manifest: dict) -> dict:
-        """Sensor 1 (probe P1) against the experiment, over the impacts within the run:
-        impact_peak_error and impact_impulse_error, |mean simulated / mean measured - 1| (the
-        experiment's 100 repeats spread by about 20 % on the first peak: errors below that are
-        within the experiment); impact_time_shift_s, the largest |t_sim - t_exp| of a peak (s)."""
+        """Sensor 1 (probe ``P1``) against the experiment, over the impacts within the run.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values of the run.
+        ts : pandas.DataFrame
+            The run's timeseries (column ``P1``, Pa).
+        manifest : dict
+            The run's manifest (unused).
+
+        Returns
+        -------
+        dict
+            ``impact_peak_error`` and ``impact_impulse_error``:
+            ``abs(mean simulated / mean measured - 1)`` of the impact peaks and pressure
+            impulses (the experiment's 100 repeats spread by about 20 % on the first peak:
+            errors below that are within the experiment); ``impact_time_shift_s``: the largest
+            ``abs(t_sim - t_exp)`` of a peak, s. All NaN without ``P1`` or without an impact
+            within the run.
+        """
         from ..analysis.sloshing import spheric10_impacts, spheric10_summary
         nan = float("nan")
         if "P1" not in ts:

@@ -1,16 +1,23 @@
-"""Standing-wave decay: the first sloshing mode of a closed tank, small amplitude, no forcing.
+r"""Standing-wave decay: the first sloshing mode of a closed tank, small amplitude, no forcing.
 What it measures is a scheme's numerical dissipation, as an effective kinematic viscosity.
 
 Set-up: water of depth h in a tank of length L = pi / k (one half wavelength: the first mode),
-k h = `kh` (1 by default). The fluid starts flat, in hydrostatic balance, with the velocity of the
-linear standing wave at its zero crossing (eta = a cos(k x) sin(w t), t = 0):
-  u = -a w cosh(k y) / sinh(k h) sin(k x),  v = a w sinh(k y) / sinh(k h) cos(k x)
-(y above the bottom), w^2 = g k tanh(k h) (Lamb 1932 art. 227 and 257). Walls are free-slip
-(Adami walls without wall viscosity, the default here), so viscous theory damps the amplitude
-as exp(-gamma t) with gamma = 2 nu k^2 (Lamb 1932 art. 348, free surface and free-slip walls).
-The kinetic energy peaks twice a period at a^2 scale, so a fit of ln(KE peaks) against t has
-slope -2 gamma and gives nu_eff = gamma / (2 k^2). The thesis' artificial viscosity alone,
-nu = alpha h c0 / 8 (2D, Monaghan 2005), predicts what the thesis scheme reads.
+k h = ``kh`` (1 by default). The fluid starts flat, in hydrostatic balance, with the velocity of
+the linear standing wave :math:`\eta = a \cos(k x) \sin(\omega t)` at its zero crossing
+(t = 0):
+
+.. math::
+
+    u = -a \omega \frac{\cosh(k y)}{\sinh(k h)} \sin(k x), \qquad
+    v = a \omega \frac{\sinh(k y)}{\sinh(k h)} \cos(k x)
+
+(y above the bottom), :math:`\omega^2 = g k \tanh(k h)` (Lamb 1932 art. 227 and 257). Walls
+are free-slip (Adami walls without wall viscosity, the default here), so viscous theory damps
+the amplitude as :math:`\exp(-\gamma t)` with :math:`\gamma = 2 \nu k^2` (Lamb 1932 art. 348,
+free surface and free-slip walls). The kinetic energy peaks twice a period at :math:`a^2`
+scale, so a fit of ln(KE peaks) against t has slope :math:`-2 \gamma` and gives
+:math:`\nu_{eff} = \gamma / (2 k^2)`. The thesis' artificial viscosity alone,
+:math:`\nu = \alpha h c_0 / 8` (2D, Monaghan 2005), predicts what the thesis scheme reads.
 
 Defaults: h = 0.2 m, kh = 1 (L = 0.628 m, T = 1.03 s), amplitude 1 % of h, dp = h / 20, 8
 periods, c0 = 15 m/s (10 sqrt(g h)).
@@ -35,6 +42,25 @@ WATER_NU = 1.0e-6  # m^2/s, water at 20 C: the yardstick of the effective viscos
 
 
 class StandingWave(Case):
+    """Free decay of a small standing wave in a closed tank: a scheme's numerical viscosity.
+
+    The first sloshing mode (tank length half a wavelength) starts from its linear velocity field
+    and decays without forcing; the decay of the kinetic-energy peaks gives an effective
+    kinematic viscosity (see the module docstring). Source: linear wave theory and its viscous
+    damping (Lamb 1932, art. 227, 257 and 348); the thesis' artificial viscosity is read against
+    ``nu = alpha h c0 / 8`` (Monaghan 2005).
+
+    Key parameters (defaults):
+
+    - ``depth`` h = 0.2 m; ``kh`` = 1 (the tank length is ``pi h / kh`` = 0.628 m, the period
+      1.03 s);
+    - ``amplitude`` a = 0.002 m (1 % of h; linear theory needs a << h);
+    - ``dp`` = 0.01 m (20 per depth), ``t_end`` = 8.25 s (8 periods);
+    - ``c0`` = 15 m/s (about 10 sqrt(g h)), Adami walls (free-slip: no wall viscosity).
+
+    Timeseries column of its own: ``eta_left`` (m). Accuracy metric: ``viscosity_over_water``.
+    """
+
     name = "standing_wave"
     description = "free decay of a small standing wave in a closed tank: numerical viscosity per scheme"
     case_params = [
@@ -51,6 +77,19 @@ class StandingWave(Case):
     primary_metric = "viscosity_over_water"
 
     def validate(self, v: dict) -> None:
+        """Check the resolution of the depth and the smallness of the amplitude.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Raises
+        ------
+        pcbench.ParameterError
+            On ``dp`` when the depth holds fewer than 4 particles, on ``amplitude`` when it
+            exceeds a tenth of the depth (the linear theory the decay is read against fails).
+        """
         if v["depth"] < 4 * v["dp"]:
             raise ParameterError("dp", f"dp = {v['dp']} m leaves fewer than 4 particles over the depth "
                                  f"{v['depth']} m; allowed: dp <= depth / 4")
@@ -59,7 +98,20 @@ class StandingWave(Case):
                                  "linear theory the decay is read against fails; allowed: amplitude <= 0.1 depth")
 
     def geometry_numbers(self, v: dict) -> dict:
-        """The lattice's own length, depth and wavenumber (L a whole number of dp)."""
+        """The lattice's own length, depth, wavenumber and linear frequency.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values (``dp``, ``depth``, ``kh``, ``g``).
+
+        Returns
+        -------
+        dict
+            ``depth`` h and ``length`` L (m), each rounded to a whole number of dp;
+            ``k = pi / L`` (1/m); ``omega = sqrt(g k tanh(k h))`` (rad/s); ``period``
+            ``2 pi / omega`` (s).
+        """
         dp = v["dp"]
         h = round(v["depth"] / dp) * dp
         L = round(math.pi * v["depth"] / v["kh"] / dp) * dp
@@ -68,6 +120,19 @@ class StandingWave(Case):
         return {"depth": h, "length": L, "k": k, "omega": omega, "period": 2 * math.pi / omega}
 
     def build(self, v: dict) -> Geometry:
+        """Water of depth h in a tank of length L, with the standing wave's velocity field.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Returns
+        -------
+        Geometry
+            The tank is ``1.5 h + 2 dp`` high; ``extra`` holds :meth:`geometry_numbers` and
+            ``initial_velocity``, the arrays ``(vx, vy)`` in m/s (zero on wall particles).
+        """
         n = self.geometry_numbers(v)
         h, L, k, w = n["depth"], n["length"], n["k"], n["omega"]
         geom = water_block_in_tank(v, L, h, L, 1.5 * h + 2 * v["dp"])
@@ -83,23 +148,66 @@ class StandingWave(Case):
         return geom
 
     def characteristic_velocity(self, v: dict) -> float:
-        """sqrt(g h), the long-wave speed (the orbital speed a w is a hundred times smaller)."""
+        """``sqrt(g h)``, the long-wave speed (the orbital speed ``a w`` is 100 times smaller).
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Returns
+        -------
+        float
+            ``sqrt(g * depth)``, m/s.
+        """
         return float(np.sqrt(v["g"] * v["depth"]))
 
     def diagnostics(self, v: dict, geom: Geometry, state: dict) -> dict:
-        """eta_left: the surface at the left wall (top of the fluid within 2 dp of it) minus h."""
+        """The surface elevation at the left wall.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+        geom : Geometry
+            The geometry of :meth:`build`.
+        state : dict
+            Solver state (per-particle arrays).
+
+        Returns
+        -------
+        dict
+            ``eta_left``: the top of the fluid within 2 dp of the left wall (its highest
+            particle plus dp/2) minus the depth h, m; NaN when no fluid is there.
+        """
         fl = state["kind"] == 0
         near = fl & (state["x"] < 2.0 * v["dp"])
         top = float(state["y"][near].max() + 0.5 * v["dp"]) if np.any(near) else float("nan")
         return {"eta_left": top - geom.extra["depth"]}
 
     def error_metrics(self, v: dict, ts, manifest: dict) -> dict:
-        """viscosity_over_water: nu_eff / 1e-6 m^2/s, nu_eff from the decay of the kinetic-energy
-        peaks (module docstring), skipping the first period (the start's acoustic transient);
-        excess_viscosity: (nu_eff - nu) / 1e-6, what the scheme adds to the physical nu it was given
-        (SPH's laminar nu, 0 unless set: the thesis scheme's is all numerical; MPS's nu of eq 27); period_error: the period between
-        kinetic-energy peaks (two a period) over the linear theory's, minus 1, in magnitude. NaN with fewer
-        than four peaks after the first period."""
+        """The effective viscosity and the period of the decaying wave.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values of the run.
+        ts : pandas.DataFrame
+            The run's timeseries (``t``, ``kinetic_energy``).
+        manifest : dict
+            The run's manifest (unused).
+
+        Returns
+        -------
+        dict
+            ``viscosity_over_water``: ``nu_eff / 1e-6 m^2/s``, ``nu_eff`` from the decay of the
+            kinetic-energy peaks (:func:`kinetic_energy_decay`), skipping the first period (the
+            start's acoustic transient); ``excess_viscosity``: ``(nu_eff - nu) / 1e-6``, what
+            the scheme adds to the physical nu it was given (SPH's laminar nu, 0 unless set: the
+            thesis scheme's is all numerical; MPS's nu of eq 27); ``period_error``: the period
+            between kinetic-energy peaks (two a period) over the linear theory's, minus 1, in
+            magnitude. NaN with fewer than four peaks after the first period.
+        """
         n = self.geometry_numbers(v)
         t, ke = np.asarray(ts["t"], float), np.asarray(ts["kinetic_energy"], float)
         nu_eff, period = kinetic_energy_decay(t, ke, n["k"], n["period"])
@@ -110,10 +218,41 @@ class StandingWave(Case):
 
 
 def kinetic_energy_decay(t: np.ndarray, ke: np.ndarray, k: float, period: float) -> tuple[float, float]:
-    """(nu_eff, period) from the kinetic energy of a standing wave: its peaks (one per half period,
-    each the largest sample in a window of half a period, refined by a parabola through the three
-    samples around it) after the first period; the slope of ln(peak) against time is -4 nu_eff k^2
-    and twice their mean spacing is the period. (nan, nan) with fewer than four peaks."""
+    """Effective viscosity and period from the kinetic energy of a decaying standing wave.
+
+    The peaks of the kinetic energy (one per half period, each the largest sample in a window of
+    half a period, refined by a parabola through the three samples around it) are found after
+    the first period. The slope of ln(peak) against time is ``-4 nu_eff k^2``, and twice their
+    mean spacing is the period.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Sample times, s (increasing).
+    ke : numpy.ndarray
+        Kinetic energy at those times (any unit: only its logarithm's slope counts).
+    k : float
+        Wavenumber of the mode, 1/m.
+    period : float
+        Expected period (linear theory), s: sets the windows.
+
+    Returns
+    -------
+    nu_eff : float
+        Effective kinematic viscosity, m^2/s; NaN with fewer than four peaks.
+    period : float
+        Measured period, s; NaN with fewer than four peaks.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> k, T, nu = np.pi, 1.0, 1e-4
+    >>> t = np.arange(0.0, 6.0, 0.005)
+    >>> ke = np.exp(-4 * nu * k**2 * t) * np.sin(2 * np.pi * t / T) ** 2
+    >>> nu_eff, period = kinetic_energy_decay(t, ke, k, T)
+    >>> round(nu_eff / nu, 3), round(period, 3)
+    (1.0, 1.0)
+    """
     half = 0.5 * period
     peaks_t, peaks_v = [], []
     start = period

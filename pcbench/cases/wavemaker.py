@@ -75,6 +75,35 @@ ENDS = ("wall", "sponge", "damping")
 
 
 class Wavemaker(Case):
+    """Piston wave flume: wave generation, absorption and reflection.
+
+    Source: thesis section 4.4 and Table 4. A piston at the left of a flat flume makes regular
+    waves (first-order Biesel transfer function, thesis eq 61); the far end is a solid wall, a
+    physical sponge (a porous block of fixed particles) or a numerical damping zone (Israeli &
+    Orszag 1981), each before a solid wall; elevation gauges read the waves along the flume (see
+    the module docstring for the choices and measurements behind the defaults).
+
+    Key parameters (defaults):
+
+    - ``depth`` h = 1 m; ``flume_length`` 9.46 m from the piston's rest face to the end wall
+      (or to the start of the absorber); ``flume_height`` 0 (= 2 h); ``piston_x`` 0 m;
+    - ``stroke`` S = 0.16 m (full excursion, piston ``X = 0.08 sin(2 pi t / T)`` m), or
+      ``wave_height`` H > 0 (m) setting the stroke by Biesel; ``period`` T = 1 s;
+      ``ramp_periods`` 2;
+    - ``motion_table`` and ``motion_table_column``: a measured piston displacement (m) added to
+      the harmonic part;
+    - ``end``: ``"wall"``, ``"sponge"`` (``sponge_length`` 3 m, ``sponge_spacing`` 5 dp,
+      ``sponge_spacing_end``, ``sponge_height``) or ``"damping"`` (``damping_length``, 0 = two
+      wavelengths; ``damping_sigma`` 10 1/s);
+    - ``dp`` 0.02 m (23,650 fluid particles with the end wall), ``t_end`` 60 s;
+    - ``probes``: elevation gauges ``G1`` and ``G2`` 4.0 m and 4.4 m from the piston (m above
+      the still level);
+    - SPH: ``alpha`` 0.003, ``c0`` 150 m/s, Adami walls, collision model a 0.8, b 0.2,
+      ``h_factor`` 2 with ``wall_layers`` 4; MPS: ``nu`` 1e-6 m^2/s.
+
+    Accuracy metric: ``wave_height_error`` (:meth:`error_metrics`).
+    """
+
     name = "wavemaker"
     description = "piston wave flume: wave generation, absorption and reflection (thesis 4.4, Table 4)"
     case_params = [
@@ -127,14 +156,44 @@ class Wavemaker(Case):
     primary_metric = "wave_height_error"
 
     def characteristic_velocity(self, v: dict) -> float:
-        """sqrt(g h): the long-wave speed of the flume."""
+        """``sqrt(g h)``: the long-wave speed of the flume.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Returns
+        -------
+        float
+            ``sqrt(g * depth)``, m/s.
+        """
         return float(np.sqrt(v["g"] * v["depth"]))
 
     def error_metrics(self, v: dict, ts, manifest: dict) -> dict:
-        """At the first elevation gauge (probe @eta), over the waves after the ramped train is
-        established there ((ramp + 1) T plus the travel at the group velocity): wave_height_error,
-        |H / H_Biesel - 1| (H_Biesel the target height, or Biesel's height of the stroke, thesis
-        eq 61); period_error, |T / period - 1|. NaN without a gauge or with fewer than two waves."""
+        """Wave height and period at the first elevation gauge against the piston's.
+
+        The waves are taken after the ramped train is established at the gauge:
+        ``(ramp_periods + 1) T`` plus the travel from the piston at the group velocity.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values of the run.
+        ts : pandas.DataFrame
+            The run's timeseries (the gauge's column, m).
+        manifest : dict
+            The run's manifest (unused).
+
+        Returns
+        -------
+        dict
+            ``wave_height_error``: ``abs(H / H_Biesel - 1)``, H the mean zero up-crossing height,
+            ``H_Biesel`` the target height or Biesel's height of the stroke (thesis eq 61);
+            ``period_error``: ``abs(T_mean / period - 1)``. NaN without an elevation gauge
+            (probe ``@eta``), with a motion table, for a run that ends less than two periods
+            after the train is established, or with fewer than two waves.
+        """
         from ..analysis import waves
         nan = {"wave_height_error": float("nan"), "period_error": float("nan")}
         gauges = [q for q in v["probes"] if q.get("on") == "eta" and q["name"] in ts]
@@ -153,12 +212,37 @@ class Wavemaker(Case):
 
     # ---------------------------------------------------------------- parameters
     def stroke(self, v: dict) -> float:
-        """The harmonic stroke: given, or from the target height by Biesel (thesis eq 61)."""
+        """The harmonic stroke: given, or from the target height by Biesel (thesis eq 61).
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Returns
+        -------
+        float
+            Stroke S (full excursion), m: ``stroke``, or with ``wave_height`` > 0 the stroke of
+            :func:`pcbench.analysis.waves.stroke_for_height`.
+        """
         if v["wave_height"] > 0:
             return float(stroke_for_height(v["wave_height"], v["period"], v["depth"], v["g"]))
         return v["stroke"]
 
     def absorber_length(self, v: dict) -> float:
+        """Length of the absorber beyond ``flume_length``.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Returns
+        -------
+        float
+            m: ``sponge_length`` for ``end="sponge"``; ``damping_length`` (0: two linear
+            wavelengths of ``period``) for ``end="damping"``; 0 for ``end="wall"``.
+        """
         if v["end"] == "sponge":
             return v["sponge_length"]
         if v["end"] == "damping":
@@ -166,9 +250,26 @@ class Wavemaker(Case):
         return 0.0
 
     def height(self, v: dict) -> float:
+        """Height of the piston and end walls: ``flume_height``, or twice the depth when 0 (m)."""
         return v["flume_height"] or 2.0 * v["depth"]
 
     def validate(self, v: dict) -> None:
+        """Check the resolution, the walls, the target height, the sponge, probes and motion.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Raises
+        ------
+        pcbench.ParameterError
+            When dp leaves fewer than 4 particles over the depth or the flume, ``flume_height``
+            does not exceed the depth, ``wave_height`` reaches the breaking limit (Miche 1944),
+            the sponge is not resolved or ``sponge_spacing_end`` is 1, a probe lies outside the
+            flume or names a wall group other than ``piston``, the motion table cannot be read,
+            or the piston does not move at all.
+        """
         require_resolved(v, "depth", "flume_length", per=4)
         if v["flume_height"] and v["flume_height"] <= v["depth"]:
             raise ParameterError("flume_height", f"{v['flume_height']} m does not exceed the depth "
@@ -201,7 +302,25 @@ class Wavemaker(Case):
                                  "wave_height > 0 or a motion_table")
 
     def piston_record(self, v: dict):
-        """(t, x) of the measured piston displacement."""
+        """The measured piston displacement of ``motion_table``.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values (``motion_table``, ``motion_table_column``).
+
+        Returns
+        -------
+        t : numpy.ndarray
+            Times, s.
+        x : numpy.ndarray
+            Piston displacement from its rest position, m.
+
+        Raises
+        ------
+        pcbench.ParameterError
+            When the table cannot be read or lacks the column.
+        """
         col = v["motion_table_column"]
         df = read_motion_record(v["motion_table"])
         path = df.attrs["path"]
@@ -211,11 +330,39 @@ class Wavemaker(Case):
         return df.iloc[:, 0].to_numpy(float), df[col].to_numpy(float)
 
     def motion(self, v: dict):
+        """The piston's motion: the ramped harmonic stroke plus the recorded displacement.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Returns
+        -------
+        _core.WallMotion
+            Built by :func:`pcbench.motion.piston_motion`.
+        """
         table = self.piston_record(v) if v["motion_table"] else None
         return piston_motion(self.stroke(v), v["period"], v["ramp_periods"] * v["period"], table)
 
     # ---------------------------------------------------------------- geometry
     def build(self, v: dict) -> Geometry:
+        """The fluid, the bed and end wall, the piston and the absorber.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values.
+
+        Returns
+        -------
+        Geometry
+            Wall groups ``"flume"`` (bed, running under the piston's whole travel, and end
+            wall), ``"piston"`` (moving) and, for ``end="sponge"``, ``"sponge"``; a damping zone
+            as a step modifier for ``end="damping"``. ``extra`` holds the depth on the lattice,
+            the stroke, ``x_end`` and ``x_absorber`` (m), the piston travel and the sponge's
+            spacings, porosity and particle count.
+        """
         from .. import _core
 
         dp, layers, h = v["dp"], v["wall_layers"], v["depth"]
@@ -286,7 +433,26 @@ class Wavemaker(Case):
 
 
 class WavemakerCiemito(Wavemaker):
-    """The CIEMito flume driven by its measured piston record (see the module docstring)."""
+    """The CIEMito wave flume driven by its measured piston record: gauges WG1 and WG2.
+
+    Source: the CIEMito flume experiment (Laboratori d'Enginyeria Maritima, Universitat
+    Politecnica de Catalunya), regular waves of period 1.0 s, as distributed with DualSPHysics
+    (reference data ``waves_piston_ciemito.csv``). The structure beyond x = 4 m is not published,
+    so the waves are absorbed there; compare before its reflections arrive (see the module
+    docstring).
+
+    Key parameters (defaults):
+
+    - ``depth`` 0.31 m, ``piston_x`` 1.0 m, ``flume_length`` 3.0 m (to x = 4 m), then a damping
+      zone (``end="damping"``); ``flume_height`` 0.6 m;
+    - ``stroke`` 0 and ``motion_table`` ``waves_piston_ciemito.csv`` (column ``piston_x``, m):
+      the piston follows the measured displacement alone;
+    - ``dp`` 0.01 m, ``t_end`` 10 s, ``output_dt`` 0.01 s;
+    - ``probes``: gauges ``WG1`` at x = 1.38 m and ``WG2`` at x = 2.83 m (m above the still
+      level);
+    - SPH: ``alpha`` 0.01, ``c0`` 20 m/s, Adami walls, collision model a 0.8, b 0.2,
+      ``h_factor`` 2 with ``wall_layers`` 4.
+    """
 
     name = "wavemaker_ciemito"
     description = "piston wave flume, CIEMito experiment: gauges WG1, WG2 vs measured elevation"
