@@ -106,6 +106,15 @@ def cmd_resume(a) -> int:
     return _print_run_summary(res, Path(a.dir))
 
 
+def cmd_cases(a) -> int:
+    from .cases import CASES
+
+    width = max(map(len, CASES))
+    for name, c in CASES.items():
+        print(f"{name:{width}}  {c.description}")
+    return 0
+
+
 def cmd_params(a) -> int:
     from .cases import get_case
     from .methods import get_method
@@ -224,10 +233,24 @@ def cmd_bench(a) -> int:
 
 
 def cmd_report(a) -> int:
-    from .report import write_report
+    from .report import write_markdown_report, write_report
 
-    index = write_report(a.results, a.out)
-    print(f"report: {index}")
+    if a.format in ("html", "both"):
+        print(f"report: {write_report(a.results, a.out)}")
+    if a.format in ("markdown", "both"):
+        print(f"report: {write_markdown_report(a.results, a.out)}")
+    return 0
+
+
+def cmd_docs(a) -> int:
+    from .docs import DocsError, build_docs
+
+    try:
+        index = build_docs(a.source, a.out, results=a.results, warnings_as_errors=not a.allow_warnings)
+    except DocsError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    print(f"documentation: {index}")
     return 0
 
 
@@ -269,6 +292,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("dir", metavar="DIR", help="run folder written with checkpoint_dt > 0")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_resume)
+
+    p = sub.add_parser("cases", help="list the cases, one line each")
+    p.set_defaults(func=cmd_cases)
 
     p = sub.add_parser("params", help="list a case's parameters with default, unit and range")
     p.add_argument("case")
@@ -312,13 +338,26 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("report", help="write the HTML report over a workflow results folder")
     p.add_argument("results", help="results folder (the workflow's `results` setting)")
     p.add_argument("--out", help="report folder (default RESULTS/report)")
+    p.add_argument("--format", default="html", choices=("html", "markdown", "both"),
+                   help="index.html, validation.md (Markdown tables, for the documentation) or both")
     p.set_defaults(func=cmd_report)
+
+    p = sub.add_parser("docs", help="build the HTML documentation (Sphinx), its validation pages from "
+                                    "a workflow results folder")
+    p.add_argument("--results", help="workflow results folder (results, results-quick) whose report becomes "
+                                     "the validation pages; without it they say how to generate them")
+    p.add_argument("--source", default="docs", help="documentation sources (default: docs, in a source checkout)")
+    p.add_argument("--out", default=None, help="HTML folder (default SOURCE/_build/html)")
+    p.add_argument("--allow-warnings", action="store_true", help="do not treat Sphinx warnings as errors")
+    p.set_defaults(func=cmd_docs)
 
     p = sub.add_parser("stress", help="stability map: classify every point of a parameter grid "
                                       "(stable / degraded / unstable)")
     common(p)
     p.add_argument("--grid", action="append", nargs="+", required=True, metavar="NAME=V1,V2,...",
-                   help="grid parameter and its values (c0_factor: c0 = factor sqrt(g H))")
+                   help="grid parameter and its values (c0_factor: c0 = factor U, U the case's velocity scale: "
+                        "sqrt(g H) of the column or depth; in sloshing the larger of sqrt(g h) and the "
+                        "tank's peak speed)")
     p.add_argument("--out", help="output folder (default runs/stress-CASE-METHOD)")
     p.add_argument("--quiet", action="store_true", help="no line per point")
     p.set_defaults(func=cmd_stress)

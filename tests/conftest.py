@@ -9,11 +9,16 @@ whose run did not complete with `pytest.fail`, not an AssertionError, so that a 
 from __future__ import annotations
 
 import itertools
+import shutil
+import subprocess
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import pcbench
+
+ROOT = Path(__file__).resolve().parents[1]
 
 RHO, G = 1000.0, 9.81
 
@@ -116,3 +121,18 @@ def thesis_dambreak_sph(tmp_path_factory):
     T = t sqrt(2 g / L) = 3.4 (t = 0.3 s)."""
     return require_ok(run_case("dambreak", tmp_path_factory.mktemp("dambreak_sph"), t_end=0.3,
                                snapshot_dt=0.05))
+
+
+@pytest.fixture(scope="session")
+def quick_workflow(tmp_path_factory) -> Path:
+    """The workflow's quick configuration run once for the session (the workflow tests and the
+    documentation's validation pages read it): the working folder, whose results are in
+    results-quick/."""
+    if shutil.which("snakemake") is None:
+        pytest.skip("snakemake not installed")
+    wd = tmp_path_factory.mktemp("wf")
+    r = subprocess.run(["snakemake", "-s", str(ROOT / "workflows" / "Snakefile"), "--cores", "2", "--configfile",
+                        str(ROOT / "workflows" / "config" / "quick.yaml")], cwd=wd, capture_output=True, text=True,
+                       timeout=3000)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    return wd

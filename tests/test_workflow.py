@@ -62,11 +62,8 @@ def test_bad_config_is_rejected_by_schema(tmp_path):
 
 
 @pytest.fixture(scope="module")
-def quick_report(tmp_path_factory):
-    wd = tmp_path_factory.mktemp("wf")
-    r = snakemake("--cores", "2", "--configfile", str(QUICK), cwd=wd)
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    return wd
+def quick_report(quick_workflow):
+    return quick_workflow
 
 
 THRESHOLD_ROW = re.compile(r'<tr class="threshold"><td>(.*?)</td><td class="measured">([^<]*)</td>\s*'
