@@ -297,8 +297,9 @@ def stress_map(case: str, method: str, grid, fixed: dict | None = None,
         rows.append(row)
         write_csv(pd.DataFrame(rows), out / "stress.csv")   # after each point: a partial map survives
         if progress:
-            print(f"[{i + 1}/{len(combos)}] {tag}: {row['class']} ({row['check']} = {row['value']:.4g}) "
-                  f"{wall:.1f} s", flush=True)
+            what = (f"{row['check']} detector at t = {row['value']:.4g} s" if row["class"] == "unstable"
+                    else f"{row['check']} = {row['value']:.4g}")  # an unstable point's value is its time
+            print(f"[{i + 1}/{len(combos)}] {tag}: {row['class']} ({what}) {wall:.1f} s", flush=True)
     df = pd.DataFrame(rows)
     write_csv(df, out / "stress.csv")
     if plots:

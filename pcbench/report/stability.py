@@ -28,7 +28,8 @@ def stability(results: Path, report: Path) -> Section | None:
                   "Each map runs every point of a parameter grid and classifies it: stable (completed, "
                   "every health check held), degraded (completed, a check failed: " + limits + "), "
                   "unstable (stopped by a detector: nan, density, domain, ppe; the value is the time it "
-                  "fired). c0_factor is c0 / sqrt(g H), H the column height or water depth. The star marks "
+                  "fired). c0_factor is c0 / U, U the case's velocity scale (sqrt(g H), H the column height or "
+                  "water depth; in sloshing the larger of sqrt(g h) and the tank's peak speed). The star marks "
                   "the study's defaults; where several points share a cell the numbers are "
                   "stable/degraded/unstable counts and the marker is the worst.")
     summary = []
