@@ -58,10 +58,11 @@ def test_sph_wall_work_is_the_wall_load_times_the_tank_velocity_integrated(swaye
     assert dev <= 0.01
 
 
-def test_damping_zone_and_collision_model_only_take_energy_from_the_fluid(tmp_path):
-    """v *= exp(-sigma dt) and the inelastic collision model (restitution b < 1, fixed walls) can only
-    lower the fluid's energy: their booked changes never rise. A flume whose piston feeds a wave
-    into its damping zone."""
+def test_damping_zone_never_adds_energy_and_collision_model_takes_energy_in_net(tmp_path):
+    """v *= exp(-sigma dt) can only lower the fluid's energy: its booked change never rises. The
+    inelastic collision model (restitution b < 1) removes energy in net; its position correction
+    may lift a particle, so its booked change is not monotone step by step. A flume whose piston
+    feeds a wave into its damping zone."""
     r = require_ok(run_case("wavemaker", tmp_path, "mps", dp=0.05, t_end=4.0, output_dt=0.05,
                             flume_length=3.0, end="damping", threads=2))
     ts = r.timeseries
@@ -69,6 +70,7 @@ def test_damping_zone_and_collision_model_only_take_energy_from_the_fluid(tmp_pa
     print(f"\nflume MPS dp 0.05, 4 s: piston work {ts['energy_wall_work'].iloc[-1]:.3f} J/m, damping "
           f"{damping[-1]:.3f}, collisions {coll[-1]:.3f}, scheme loss {ts['energy_scheme_loss'].iloc[-1]:.3f}")
     assert damping[-1] < 0 and np.all(np.diff(damping) <= 1e-12)
+    assert coll[-1] < 0
     assert ts["energy_wall_work"].iloc[-1] > 0  # the piston feeds the wave
 
 
