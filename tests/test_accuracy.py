@@ -39,7 +39,15 @@ WRONG_RUNS = {
                           "probes": "G:1.0,0.4@eta",
                           "c0_factor": 10.0, "alpha": 0.01},
                   "wave_height_error", {"g": 2 * G}),
+    "wavemaker_ciemito": ("sph", {"dp": 0.03, "t_end": 6.5, "threads": 2}, "gauge_rms_error", {"g": 2 * G}),
+    "dambreak_pressure": ("sph", {"dp": 0.02, "t_end": 0.3}, "front_rms_error", {"g": 2 * G}),
 }
+
+
+def test_every_case_has_a_wrong_run():
+    """No case's error metrics are left unchecked: a new case needs its wrong run here."""
+    from pcbench.cases import CASES
+    assert set(WRONG_RUNS) == set(CASES)
 
 
 def test_c0_factor_sets_c0_to_the_factor_times_the_case_velocity_scale():

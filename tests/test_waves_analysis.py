@@ -391,3 +391,18 @@ def test_height_decay_linear_fit_recovers_slope():
     assert _rel(fit.H0, 0.099) < 1e-9
     assert _rel(fit.fraction_lost(5.0), 0.005 / 0.099) < 0.01
     assert _rel(fit.height_at(10.0), 0.09) < 1e-9
+
+
+def test_gauge_rms_error_of_a_phase_shifted_sine_is_its_analytic_value():
+    """eta = a sin(w t) against a sin(w t + phi): RMS difference sqrt(2) a |sin(phi / 2)|, mean
+    height 2 a; a window past the simulated record gives NaN."""
+    from pcbench.analysis.waves import gauge_rms_error
+    a, T, phi = 0.02, 1.0, 0.3
+    t = np.linspace(0.0, 10.0, 10001)
+    sim = a * np.sin(2 * np.pi * t / T + phi)
+    exp = a * np.sin(2 * np.pi * t / T)
+    e = gauge_rms_error(t, sim, t, exp, 2.0, 8.0)
+    assert e["H_exp"] == pytest.approx(2 * a, rel=1e-3)
+    assert e["rms"] == pytest.approx(np.sqrt(2) * a * abs(np.sin(phi / 2)), rel=1e-3)
+    assert e["rms_over_H"] == pytest.approx(e["rms"] / e["H_exp"])
+    assert np.isnan(gauge_rms_error(t[:1000], sim[:1000], t, exp, 2.0, 8.0)["rms"])

@@ -457,6 +457,40 @@ def zero_up_crossing(t, eta, skip=0, demean=True, t_start=None, t_end=None, hyst
 
 
 # ------------------------------------------------------------------ wavelength
+def gauge_rms_error(t_sim, eta_sim, t_exp, eta_exp, t_start, t_end, min_samples=10):
+    """RMS difference of a simulated elevation record from a measured one over a window, relative
+    to the measured mean zero up-crossing height.
+
+    Parameters
+    ----------
+    t_sim, eta_sim : array_like
+        The simulated gauge (s, m), interpolated linearly to the measured times.
+    t_exp, eta_exp : array_like
+        The measured gauge (s, m).
+    t_start, t_end : float
+        The window, s (for a flume, after the train is established and before reflections from
+        what the model does not carry come back).
+    min_samples : int
+        Fewest measured samples inside the window (and inside the simulated record) for a result.
+
+    Returns
+    -------
+    dict
+        ``rms`` (m), ``H_exp`` (m, the measured mean zero up-crossing height in the window) and
+        ``rms_over_H`` (``rms / H_exp``); all NaN where the window holds fewer than
+        `min_samples` measured samples within the simulated record.
+    """
+    t_sim, eta_sim = np.asarray(t_sim, float), np.asarray(eta_sim, float)
+    t_exp, eta_exp = np.asarray(t_exp, float), np.asarray(eta_exp, float)
+    w = (t_exp >= t_start) & (t_exp <= t_end) & (t_exp <= t_sim.max())
+    nan = {"rms": float("nan"), "H_exp": float("nan"), "rms_over_H": float("nan")}
+    if w.sum() < min_samples:
+        return nan
+    H_exp = zero_up_crossing(t_exp[w], eta_exp[w]).H_mean
+    rms = float(np.sqrt(np.mean((np.interp(t_exp[w], t_sim, eta_sim) - eta_exp[w]) ** 2)))
+    return {"rms": rms, "H_exp": float(H_exp), "rms_over_H": rms / H_exp if H_exp > 0 else float("nan")}
+
+
 def wavelength_from_profile(x, eta, demean=True, hysteresis=0.0, x_start=None, x_end=None):
     """Wavelength from a free-surface profile eta(x) (e.g. a snapshot's top surface).
 

@@ -183,6 +183,43 @@ class DamBreakPressure(DamBreak):
                 "dp": 0.01, "alpha": 0.01, "c0": 55.0,
                 "probes": parse_probes("P:1.0,0.1@wall;P_fluid:0.99,0.1")}
 
+    def error_metrics(self, v: dict, ts, manifest: dict) -> dict:
+        """The front against Martin & Moyce (1952) while it runs free: the tank is only 2.5
+        column widths long, so the comparison ends at the last measured point more than L / 4
+        before the downstream wall. It starts at T = 1.4, as late as the dam break's window
+        allows: before it the experiment's front lags every simulation (the release of its
+        column took time; the dam break reports those points apart).
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values of the run.
+        ts : pandas.DataFrame
+            The run's timeseries (column ``front_x``).
+        manifest : dict
+            The run's manifest (unused).
+
+        Returns
+        -------
+        dict
+            ``front_rms_error`` and ``front_max_error`` over ``T = t sqrt(2 g / L)`` from 1.4 to
+            that point (three measured points in the default tank) (:func:`pcbench.analysis.front.front_error_summary`); NaN when the run
+            ends before it or no measured point lies in the window.
+        """
+        from ..analysis.front import front_error_summary
+        from ..reference import load_reference
+        L = v["column_width"]
+        exp = load_reference("dambreak_front_martin_moyce_1952").data
+        free = exp[exp["Z"] < v["tank_length"] / L - 0.25]
+        nan = {"front_rms_error": float("nan"), "front_max_error": float("nan")}
+        if free.empty:
+            return nan
+        T_end = float(free["T"].max())
+        if float(ts["t"].max()) * np.sqrt(2.0 * v["g"] / L) < T_end:
+            return nan
+        s = front_error_summary(ts, L, v["g"], "martin_moyce_1952", t_range=(1.4, T_end))
+        return {"front_rms_error": s["rms_rel_error"], "front_max_error": s["max_abs_rel_error"]}
+
 
 class Buchner(DamBreak):
     """Dam break against the MARIN experiment (Buchner 2002), sensor P1 on the downstream wall.

@@ -463,6 +463,44 @@ class WavemakerCiemito(Wavemaker):
     method_defaults = {"sph": {"alpha": 0.01, "c0": 20.0, "wall": "adami", "collision_a": 0.8,
                                "collision_b": 0.2, "h_factor": 2.0, "wall_layers": 4},
                        "mps": {"nu": 1e-6}}
+    #: Comparison windows (s) per gauge: the waves established, the reflections from the
+    #: unpublished structure beyond x = 4 m not yet back.
+    GAUGE_WINDOWS = {"WG1": (3.0, 6.5), "WG2": (3.5, 5.0)}
+    accuracy_defaults = {"t_end": 6.5}
+    primary_metric = "gauge_rms_error"
+
+    def error_metrics(self, v: dict, ts, manifest: dict) -> dict:
+        """Each gauge's elevation against the experiment, before reflections return.
+
+        Parameters
+        ----------
+        v : dict
+            Resolved parameter values of the run.
+        ts : pandas.DataFrame
+            The run's timeseries (gauge columns ``WG1``, ``WG2``, m).
+        manifest : dict
+            The run's manifest (unused).
+
+        Returns
+        -------
+        dict
+            ``wg1_rms_error`` and ``wg2_rms_error``: the RMS difference from the measured
+            elevation over the gauge's window (:attr:`GAUGE_WINDOWS`) relative to the measured
+            mean wave height (:func:`pcbench.analysis.waves.gauge_rms_error`); NaN for a gauge
+            the run lacks or a run that ends before the window; ``gauge_rms_error``, their mean.
+        """
+        from ..analysis.waves import gauge_rms_error
+        from ..reference import load_reference
+        exp = load_reference("waves_piston_ciemito").data
+        out = {}
+        for g, (t0, t1) in self.GAUGE_WINDOWS.items():
+            key = f"{g.lower()}_rms_error"
+            if g not in ts or float(ts["t"].max()) < t1:
+                out[key] = float("nan")
+                continue
+            out[key] = gauge_rms_error(ts["t"], ts[g], exp["t"], exp[g.lower()], t0, t1)["rms_over_H"]
+        out["gauge_rms_error"] = float(np.mean([out["wg1_rms_error"], out["wg2_rms_error"]]))
+        return out
 
 
 CASE = Wavemaker()

@@ -10,6 +10,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from ..analysis import waves
+from ..cases.wavemaker import WavemakerCiemito
 from ..reference import load_reference
 from .model import Section, Table, Threshold
 from .registry import register_study
@@ -19,7 +20,8 @@ THESIS_TABLE5 = "wavemaker_table5_thesis"
 CIEMITO = "waves_piston_ciemito"
 STATS = ("H_max", "T_H_max", "H_mean", "T_mean", "H_1_3", "T_1_3", "H_1_10", "T_1_10", "H_1_20", "T_1_20")
 KR_LIMIT = {"damping": (0.05, "<"), "sponge": (0.10, "<"), "wall": (0.80, ">")}
-CIEM_WINDOWS = {"WG1": (3.0, 6.5), "WG2": (3.5, 5.0)}   # waves established, reflections not yet back
+# waves established, reflections not yet back: the case's own windows (its error metrics use them)
+CIEM_WINDOWS = WavemakerCiemito.GAUGE_WINDOWS
 
 
 def _gauges(r) -> list[dict]:
@@ -189,13 +191,10 @@ def wavemaker(results: Path, report: Path) -> Section | None:
             for r in ciem:
                 ts = r.timeseries
                 a.plot(ts.t, ts[g], lw=0.9, label=_label(r))
-                w = (exp.t >= t0) & (exp.t <= t1) & (exp.t <= ts.t.max())
-                if w.sum() < 10:
+                err = waves.gauge_rms_error(ts.t, ts[g], exp.t, exp[g.lower()], t0, t1)
+                if not np.isfinite(err["rms"]):
                     continue
-                e_exp = exp[g.lower()][w].to_numpy()
-                e_sim = np.interp(exp.t[w].to_numpy(), ts.t.to_numpy(), ts[g].to_numpy())
-                H_exp = waves.zero_up_crossing(exp.t[w].to_numpy(), e_exp).H_mean
-                rms = float(np.sqrt(np.mean((e_sim - e_exp) ** 2)))
+                rms, H_exp = err["rms"], err["H_exp"]
                 rows.append([_label(r), g, f"[{t0}, {t1}]", f"{H_exp:.4f}", f"{1e3 * rms:.1f}", f"{100 * rms / H_exp:.1f}"])
                 sec.thresholds.append(Threshold(f"CIEMito {g}, {_label(r)} dp={r.manifest['parameters']['dp']:g}: "
                                                 "RMS error / H_exp", rms / H_exp, 0.15))
