@@ -1,7 +1,8 @@
 """`pcbench bench`: ns per particle per step of the step loop, per phase, threads and sizes.
 
-Runs the dam break at fixed numbers of steps after a warm-up (no output, no probes), repeats and
-reports the median. Compare variants inside one invocation: these machines are noisy.
+Runs a case (`--case`, the dam break by default) at fixed numbers of steps after a warm-up (no
+output, no probes), repeats and reports the median; `--compare-core` times the same on other
+builds of the compiled core. Compare variants inside one invocation: these machines are noisy.
 `--accuracy` instead runs a case (`--case`, the dam break by default) over a grid of resolutions,
 methods and named parameters (`--grid NAME=V1,V2`) and reports each point's error metrics
 against the case's reference (Case.error_metrics) beside the wall seconds that bought them, with
@@ -316,30 +317,32 @@ def run_accuracy(case: str = "dambreak", dps=None, methods=("sph",), grid=None, 
 
 
 def compare_cores(cores: list[str], sizes, threads, steps, warmup, repeats, methods, extra=None,
-                  json_path=None, echo=print) -> list[dict]:
+                  json_path=None, echo=print, case: str = "dambreak", variants: list[str] | None = None) -> list[dict]:
     """The same benchmark rows on the installed core and on each core file in `cores` (another
     build of pcbench._core: an older commit's, or a -DPCBENCH_STRIP_OPTIONAL_TERMS=ON build),
     interleaved repeat by repeat in fresh processes so that machine noise hits all alike.
-    Reports the median per variant and the ratio installed / variant (above 1: the installed
-    build is slower)."""
-    variants = [("installed", None)] + [(c, os.path.abspath(c)) for c in cores]
-    for _, path in variants[1:]:
+    `case` and `variants` (``NAME:KEY=VALUE,...`` as `pcbench bench --variant` takes them) choose
+    what is timed, as for run_bench. Reports the median per build and the ratio installed / build
+    (above 1: the installed build is slower)."""
+    for path in map(os.path.abspath, cores):
         if not os.path.isfile(path):
             raise FileNotFoundError(f"--compare-core: no such file {path}")
-    for m in methods:  # a --set that a method lacks or rejects is a ParameterError here, before any process
-        resolve("dambreak", m, **(extra or {}))
+    for m in methods:  # a --set or --variant that a method rejects is a ParameterError here, before any process
+        for _, over in ([parse_variant(v) for v in variants] if variants else [("", {})]):
+            resolve(case, m, **{**(extra or {}), **over})
     samples: dict[tuple, dict[str, list[float]]] = {}
     sets = [f"{k}={v}" for k, v in (extra or {}).items()]
-    echo(f"pcbench bench --compare-core: {len(variants)} builds x {repeats} interleaved repeats, "
+    builds = [("installed", None)] + [(c, os.path.abspath(c)) for c in cores]
+    echo(f"pcbench bench --compare-core: {case}, {len(builds)} builds x {repeats} interleaved repeats, "
          f"load average {_load_text()}")
     for rep in range(repeats):
-        for name, path in variants:
+        for name, path in builds:
             env = {k: v for k, v in os.environ.items() if k != "PCBENCH_CORE"}
             if path:
                 env["PCBENCH_CORE"] = path
             with tempfile.TemporaryDirectory() as tmp:
                 out = os.path.join(tmp, "rows.json")
-                cmd = [sys.executable, "-m", "pcbench", "bench", "--method", ",".join(methods),
+                cmd = [sys.executable, "-m", "pcbench", "bench", "--case", case, "--method", ",".join(methods),
                        "--sizes", ",".join(str(s) for s in sizes),
                        "--threads", ",".join(str(t) for t in threads), "--warmup", str(warmup),
                        "--repeats", "1", "--json", out]
@@ -347,6 +350,8 @@ def compare_cores(cores: list[str], sizes, threads, steps, warmup, repeats, meth
                     cmd += ["--steps", str(steps)]
                 if sets:
                     cmd += ["--set", *sets]
+                for v in variants or []:
+                    cmd += ["--variant", v]
                 done = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
                 if done.returncode != 0:
                     last = (done.stderr.strip().splitlines() or ["no message"])[-1]
@@ -354,23 +359,23 @@ def compare_cores(cores: list[str], sizes, threads, steps, warmup, repeats, meth
                 with open(out) as fh:
                     rows = json.load(fh)
             for r in rows:
-                key = (r["method"], r["wall"], r["particles"], r["threads"], r["steps"])
+                key = (r["method"], r["wall"], r["particles"], r["threads"], r["steps"], r.get("variant", ""))
                 samples.setdefault(key, {}).setdefault(name, []).append(r["ns_per_particle_step"])
         echo(f"  repeat {rep + 1}/{repeats} done")
     result = []
-    head = f"{'method':6} {'wall':6} {'particles':>9} {'thr':>3} " + " ".join(
-        f"{os.path.basename(n)[:24]:>24}" for n, _ in variants) + "   installed / variant"
+    head = f"{'method':6} {'wall':6} {'variant':>10} {'particles':>9} {'thr':>3} " + " ".join(
+        f"{os.path.basename(n)[:24]:>24}" for n, _ in builds) + "   installed / build"
     echo(head)
     echo("-" * len(head))
     for key, by in samples.items():
-        med = {n: statistics.median(by[n]) for n, _ in variants if n in by}
+        med = {n: statistics.median(by[n]) for n, _ in builds if n in by}
         base = med.get("installed")
         ratios = {n: (base / m if m else None) for n, m in med.items()}
         result.append({"method": key[0], "wall": key[1], "particles": key[2], "threads": key[3],
-                       "steps": key[4], "repeats": repeats, "ns_per_particle_step": med,
+                       "steps": key[4], "variant": key[5], "repeats": repeats, "ns_per_particle_step": med,
                        "ns_samples": by, "installed_over_variant": ratios})
-        echo(f"{key[0]:6} {key[1]:6} {key[2]:9d} {key[3]:3d} " +
-             " ".join(f"{med.get(n, float('nan')):24.1f}" for n, _ in variants) + "   " +
-             " ".join(f"{ratios[n]:.3f}" for n, _ in variants[1:] if n in ratios))
+        echo(f"{key[0]:6} {key[1]:6} {key[5][:10]:>10} {key[2]:9d} {key[3]:3d} " +
+             " ".join(f"{med.get(n, float('nan')):24.1f}" for n, _ in builds) + "   " +
+             " ".join(f"{ratios[n]:.3f}" for n, _ in builds[1:] if n in ratios))
     _finish(result, json_path, echo)
     return result

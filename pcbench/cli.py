@@ -222,7 +222,8 @@ def cmd_bench(a) -> int:
         from .bench import compare_cores
 
         compare_cores(a.compare_core, sizes=sizes, threads=threads, steps=a.steps, warmup=a.warmup,
-                      repeats=a.repeats, methods=methods, extra=_parse_sets(a.set), json_path=a.json)
+                      repeats=a.repeats, methods=methods, extra=_parse_sets(a.set), json_path=a.json,
+                      case=a.case, variants=a.variant)
         return 0
     from .bench import parse_variant
 

@@ -10,6 +10,8 @@ from pcbench import _core
 from pcbench.bench import bench_one
 from pcbench.runner import resolve
 
+from conftest import STILL_TANK
+
 
 def _solver(method="sph", **params):
     c, m, v = resolve("dambreak", method, **params)
@@ -90,3 +92,19 @@ def test_compare_core_with_a_setting_a_method_rejects_is_a_parameter_error_befor
         compare_cores([_core.__file__], sizes=(1,), threads=(1,), steps=1, warmup=0, repeats=1,
                       methods=["sph", "mps"], extra={"wall": "adami"}, echo=started.append)
     assert started == []
+
+
+def test_compare_core_times_the_case_and_variants_it_is_given():
+    """--compare-core with --case and --variant: the rows are the case's (its particle count, not
+    the dam break's), one per variant, each timed on both builds."""
+    from pcbench.bench import compare_cores, run_bench
+
+    rows = compare_cores([_core.__file__], sizes=(1,), threads=(1,), steps=2, warmup=0, repeats=1,
+                         methods=["sph"], case="hydrostatic", variants=["a:", "b:alpha=0.05"],
+                         extra={**STILL_TANK, "dp": 0.05}, echo=lambda *a: None)
+    own = run_bench(sizes=(1,), threads=(1,), steps=2, warmup=0, repeats=1, methods=["sph"],
+                    case="hydrostatic", extra={**STILL_TANK, "dp": 0.05}, echo=lambda *a: None)
+    assert sorted(r["variant"] for r in rows) == ["a", "b"]
+    for r in rows:
+        assert r["particles"] == own[0]["particles"]
+        assert set(r["ns_per_particle_step"]) == {"installed", _core.__file__}
