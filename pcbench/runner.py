@@ -484,10 +484,35 @@ class _Session:
         self.phase_before: dict = {}
         self.wall = 0.0
         self.hold_at = float(os.environ[HOLD_ENV]) if os.environ.get(HOLD_ENV) else None
+        self.check_probe_names()
 
-    def record(self, t: float) -> dict:
+    def check_probe_names(self) -> None:
+        """A probe named like another column of the run would overwrite it: that is bad input,
+        found before anything is written (the columns are those of the row at t = 0)."""
+        names = {q["name"] for q in self.probes}
+        if not names:
+            return
+        solver = self.solver
+        columns = set(self._method_columns(solver)) | set(self._columns(0.0, solver.state(), forces=None))
+        columns |= {f"wall_pair_force_{axis}_{group.name}" for group in self.geom.wall_groups for axis in "xy"}
+        clash = sorted(names & columns)
+        if clash:
+            raise ParameterError("probes", f"probe name(s) {clash} are columns the run already writes; "
+                                           "allowed: any other name")
+
+    @staticmethod
+    def _method_columns(solver) -> dict:
+        """Method-specific columns (MPS: pressure-solve iterations, residual). The method's count
+        of collisions since the previous row is `collisions_interval`: `collisions` is the count
+        since the start for every method."""
+        d = dict(solver.step_diagnostics())
+        if "collisions" in d:
+            d["collisions_interval"] = d.pop("collisions")
+        return d
+
+    def _columns(self, t: float, state: dict, forces) -> dict:
+        """Every column of a row but the probes' and the method's own."""
         solver, v = self.solver, self.v
-        state = solver.state()
         row = {"t": t, "dt": solver.last_dt, "step": solver.step_count}
         row.update(self.c.diagnostics(v, self.geom, state))
         row.update(fluid_diagnostics(state, v["rho0"], v["g"], v["dp"]))
@@ -498,8 +523,7 @@ class _Session:
             jx, jy = solver.collision_impulse(g)
             row[f"collision_impulse_x_{group.name}"], row[f"collision_impulse_y_{group.name}"] = jx, jy
         row["particles_out"] = solver.particles_out  # fluid removed: left the domain or the density bounds (cumulative)
-        forces = None
-        if solver.has_wall_pair_forces:  # the load of each wall group through the pair terms (SPH)
+        if forces is not None:  # the load of each wall group through the pair terms (SPH)
             forces = tuple(np.asarray(a) for a in solver.wall_pair_forces())
             wall = np.isin(state["kind"], (WALL, DUMMY))  # removed particles (KIND_OUT) have no group
             ng = len(self.geom.wall_groups)
@@ -507,8 +531,15 @@ class _Session:
                 tot = np.bincount(state["group"][wall], weights=a[wall], minlength=ng)
                 for g, group in enumerate(self.geom.wall_groups):
                     row[f"wall_pair_force_{axis}_{group.name}"] = float(tot[g])
+        return row
+
+    def record(self, t: float) -> dict:
+        solver = self.solver
+        state = solver.state()
+        forces = tuple(np.asarray(a) for a in solver.wall_pair_forces()) if solver.has_wall_pair_forces else None
+        row = self._columns(t, state, forces)
         row.update(self.probe_set.read(solver, state, forces))  # probe columns in the user's order
-        row.update(solver.step_diagnostics())  # method-specific (MPS: pressure-solve iterations, residual)
+        row.update(self._method_columns(solver))
         self.rows.append(row)
         return state
 

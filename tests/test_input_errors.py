@@ -30,6 +30,10 @@ BAD = [
     (["run", "dambreak", "--set", "wall_layers=2"], "wall_layers", "wall_layers >= 3 for SPH"),
     (["run", "dambreak", "--set", "h_factor=2"], "wall_layers", "wall_layers >= 4 for SPH"),
     (["run", "wavemaker", "--set", "wall_layers=3"], "wall_layers", "wall_layers >= 4 for SPH"),
+    # a probe named like a column the run writes would overwrite it (the case's own, the runner's)
+    (["run", "dambreak", "--set", "probes=front_x:0.3,0.1"], "probes", "['front_x'] are columns"),
+    (["run", "hydrostatic", "--method", "mps", "--set", "probes=ppe_iterations:0.25,0.1"], "probes",
+     "['ppe_iterations'] are columns"),
 ]
 
 

@@ -275,3 +275,15 @@ def test_both_preconditioners_solve_the_same_pressure_equation(tmp_path):
     assert it["ic"] < it["jacobi"]          # incomplete Cholesky: fewer (costlier) iterations
     fx = [r.timeseries["front_x"].iloc[-1] for r in runs.values()]
     assert abs(fx[0] - fx[1]) < 0.25 * 0.0075  # same physics to a fraction of a particle spacing
+
+
+def test_mps_collisions_column_counts_since_the_start_like_sph_and_the_interval_count_sums_to_it(tmp_path):
+    """`collisions` means the same for both methods (events since t = 0, the manifest's count at
+    the end); MPS's events since the previous row are `collisions_interval`, which add up to it."""
+    from conftest import require_ok, run_case
+
+    r = require_ok(run_case("dambreak", tmp_path, "mps", dp=0.02, t_end=0.3, output_dt=0.01))
+    ts = r.timeseries
+    assert ts["collisions"].iloc[-1] == r.manifest["collisions"] > 0
+    assert (ts["collisions"].diff().dropna() >= 0).all()
+    assert ts["collisions_interval"].sum() == ts["collisions"].iloc[-1]

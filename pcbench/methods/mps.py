@@ -5,7 +5,8 @@ Timeseries columns added by the solver (Solver.step_diagnostics): ppe_iterations
 (true relative residual |b - A P| / |b|) of the last step before the row; ppe_iterations_max and
 ppe_residual_max over the steps since the previous row; ppe_iterations_total since the start;
 ppe_unknowns, surface_particles (fluid), number_density_error_max (max |n/n0 - 1| of fluid off
-the surface) of the last step; collisions (pairs corrected by eq 35 since the previous row).
+the surface) of the last step; collisions_interval (pairs corrected by eq 35 since the previous
+row; `collisions` counts them since the start, as for SPH).
 A pressure solve that ends above ppe_tol stops the run as unstable (reason "ppe")."""
 from __future__ import annotations
 
