@@ -68,7 +68,7 @@ def quick_report(quick_workflow):
 
 THRESHOLD_ROW = re.compile(r'<tr class="threshold"><td>(.*?)</td><td class="measured">([^<]*)</td>\s*'
                            r'<td>(&lt;|&gt;) ([^<]*)</td><td class="(pass|fail)">', re.S)
-# the quick configuration's coarse runs miss these report thresholds (measured: 10 of 34; every
+# the quick configuration's coarse runs miss these report thresholds (measured: 14 of 48; every
 # other threshold of the report passes there): a new miss fails the test
 QUICK_MISSES = {
     "MPS: |wall pressure / rho g h - 1|, last 0.5 s",
@@ -80,6 +80,11 @@ QUICK_MISSES = {
     "dp 0.04: |MPS wall load / SPH-Adami wall load - 1|",
     "SPH-ADAMI coll(0.92,0.2), dp = 0.015 m: max density error after the first cycle",
     "Faltinsen, SPH-ADAMI coll(0.92,0.2), dp = 0.04 m: elevation RMS error / max |eta_exp|",
+    # the low-dissipation scheme beside the thesis' misses the same checks at these coarse settings
+    "Faltinsen, SPH-ADAMI coll(0.92,0.2) [low_dissipation], dp = 0.04 m: elevation RMS error / max |eta_exp|",
+    "SPH-ADAMI coll(0.8,0.2) [low_dissipation]: |mean pstar [3, 5] at 0.16 m / experiment - 1|",
+    "SPH-ADAMI coll(0.8,0.2) [low_dissipation]: |wall pressure / rho g h - 1|, last 0.5 s",
+    "SPH-ADAMI coll(0.92,0.2) [low_dissipation], dp = 0.015 m: max density error after the first cycle",
     # the coarse flume's five-gauge fit reads Kr 2.36 in front of the solid wall at dp 0.03
     "SPH-ADAMI coll(0.8,0.2) end=wall T=1.5 s h=0.3 m dp=0.03 m h_kernel=2 dp: reflection coefficient "
     "physical (Kr <= 1.1)",

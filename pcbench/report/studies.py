@@ -69,6 +69,8 @@ def _label(r) -> str:
     lab = f"{r.manifest['method'].upper()}-{v.get('wall', '').upper()}"
     if v.get("collision_a", 0) > 0:
         lab += f" coll({v['collision_a']:g},{v['collision_b']:g})"
+    if v.get("scheme", "thesis") != "thesis":  # a preset of pair terms beside the thesis' (methods/sph.py)
+        lab += f" [{v['scheme']}]"
     return lab
 
 
@@ -509,7 +511,7 @@ def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> Non
         ["run", "dp", "pressure", "force sensor", "collision", "load", "balance", "ratio", "depth / Ritter (m)",
          "velocity / Ritter (m/s)", "run-up (m)", "energy lost (%)"], rows))
     for dp, forces in sorted(by_dp.items()):
-        sph = next((f for k, f in forces.items() if k.startswith("SPH-ADAMI")), None)
+        sph = next((f for k, f in forces.items() if k.startswith("SPH-ADAMI") and "[" not in k), None)  # thesis scheme
         if sph and "MPS" in forces:
             sec.thresholds.append(Threshold(f"dp {dp:g}: |MPS wall load / SPH-Adami wall load - 1|",
                                             abs(forces["MPS"] / sph - 1.0), 0.10))

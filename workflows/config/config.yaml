@@ -9,6 +9,7 @@ studies:
     variants:
       sph-dbc: {method: sph, set: {alpha: 0.1, wall: dbc}}
       sph-adami: {method: sph, set: {alpha: 0.1, wall: adami, collision_a: 0.8, collision_b: 0.2}}
+      sph-adami-ld: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2, scheme: low_dissipation}}
       mps: {method: mps, set: {nu: 1.0e-6}}
   viscosity_sweep:
     # thesis Table 2 / Fig. 15
@@ -20,6 +21,7 @@ studies:
     set: {dp: 0.01, t_end: 2.0, vtk: false, snapshot_dt: 0.5}
     variants:
       sph-adami-collision: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2}}
+      sph-adami-collision-ld: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2, scheme: low_dissipation}}
       sph-adami: {method: sph, set: {wall: adami}}
       sph-dbc: {method: sph, set: {wall: dbc}}
       mps: {method: mps, set: {}}
@@ -38,6 +40,7 @@ studies:
     set: {dp: 0.01, t_end: 1.85, vtk: false, snapshot_dt: 0.25, max_density_deviation: 0.5}
     variants:
       sph-adami: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2, delta: 0.1, alpha: 0.05}}
+      sph-adami-ld: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2, scheme: low_dissipation}}
       sph-adami-dp0.02: {method: sph, set: {dp: 0.02, wall: adami, collision_a: 0.8, collision_b: 0.2, delta: 0.1, alpha: 0.05}}
       sph-adami-dp0.005: {method: sph, set: {dp: 0.005, wall: adami, collision_a: 0.8, collision_b: 0.2, delta: 0.1, alpha: 0.05}}
       sph-dbc: {method: sph, set: {wall: dbc, delta: 0.1, alpha: 0.05}}
@@ -54,12 +57,15 @@ studies:
     set: {vtk: true}
     variants:
       thesis-sph-adami: {case: sloshing, method: sph, set: {wall: adami}}
+      thesis-sph-adami-ld: {case: sloshing, method: sph, set: {wall: adami, scheme: low_dissipation}}
       thesis-sph-dbc: {case: sloshing, method: sph, set: {wall: dbc, collision_a: 0}}
       thesis-mps: {case: sloshing, method: mps, set: {}}
       faltinsen-sph-adami: {case: sloshing_faltinsen, method: sph, set: {wall: adami, vtk: false}}
+      faltinsen-sph-adami-ld: {case: sloshing_faltinsen, method: sph, set: {wall: adami, vtk: false, scheme: low_dissipation}}
       faltinsen-sph-dbc: {case: sloshing_faltinsen, method: sph, set: {wall: dbc, collision_a: 0, vtk: false}}
       faltinsen-mps: {case: sloshing_faltinsen, method: mps, set: {vtk: false}}
       spheric10-sph-adami: {case: sloshing_spheric10, method: sph, set: {wall: adami, vtk: false}}
+      spheric10-sph-adami-ld: {case: sloshing_spheric10, method: sph, set: {wall: adami, vtk: false, scheme: low_dissipation}}
       spheric10-sph-dbc: {case: sloshing_spheric10, method: sph, set: {wall: dbc, collision_a: 0, vtk: false}}
       spheric10-mps: {case: sloshing_spheric10, method: mps, set: {vtk: false}}
   wavemaker:
@@ -70,10 +76,12 @@ studies:
       thesis-wall: {case: wavemaker, method: sph, set: {end: wall}}
       thesis-sponge: {case: wavemaker, method: sph, set: {end: sponge}}
       thesis-damping: {case: wavemaker, method: sph, set: {end: damping}}
+      thesis-damping-ld: {case: wavemaker, method: sph, set: {end: damping, scheme: low_dissipation}}
       # the thesis' kernel (h = sqrt(2) dp, Table 1) beside the flume default h = 2 dp
       thesis-damping-kernel1.41: {case: wavemaker, method: sph, set: {end: damping, h_factor: 1.4142135623730951, wall_layers: 3}}
       tf-T1.0: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, alpha: 0.01, period: 1.0, wave_height: 0.015, end: damping, flume_length: 5.0, t_end: 15, probes: "G1:1.2,0.3@eta;G2:1.5,0.3@eta"}}
       tf-T1.5: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, alpha: 0.01, period: 1.5, wave_height: 0.02, end: damping, flume_length: 6.0, t_end: 18, probes: "G1:1.2,0.3@eta;G2:1.8,0.3@eta"}}
+      tf-ld-T1.5: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, period: 1.5, wave_height: 0.02, end: damping, flume_length: 6.0, t_end: 18, probes: "G1:1.2,0.3@eta;G2:1.8,0.3@eta", scheme: low_dissipation}}
       tf-T2.0: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, alpha: 0.01, period: 2.0, wave_height: 0.02, end: damping, flume_length: 7.0, t_end: 22, probes: "G1:1.2,0.3@eta;G2:2.0,0.3@eta"}}
       tf-T3.0: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, alpha: 0.01, period: 3.0, wave_height: 0.02, end: damping, flume_length: 9.0, t_end: 30, probes: "G1:1.2,0.3@eta;G2:2.4,0.3@eta"}}
       tf-mps-T1.0: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 1.0, wave_height: 0.015, end: damping, flume_length: 5.0, t_end: 15, probes: "G1:1.2,0.3@eta;G2:1.5,0.3@eta"}}

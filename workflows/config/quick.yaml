@@ -11,6 +11,7 @@ studies:
     variants:
       sph-dbc: {method: sph, set: {alpha: 0.1, wall: dbc}}
       sph-adami: {method: sph, set: {alpha: 0.1, wall: adami, collision_a: 0.8, collision_b: 0.2}}
+      sph-adami-ld: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2, scheme: low_dissipation}}
       mps: {method: mps, set: {nu: 1.0e-6}}
   viscosity_sweep:
     set: {dp: 0.01, t_end: 0.3, vtk: false, snapshot_dt: 0.1}
@@ -20,6 +21,7 @@ studies:
     set: {dp: 0.04, t_end: 1.0, vtk: false, snapshot_dt: 0.5}
     variants:
       sph-adami-collision: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2}}
+      sph-adami-collision-ld: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2, scheme: low_dissipation}}
       sph-dbc: {method: sph, set: {wall: dbc}}
       mps: {method: mps, set: {}}
   collision_sensitivity:
@@ -31,19 +33,23 @@ studies:
     set: {dp: 0.04, t_end: 1.3, vtk: false, snapshot_dt: 0.5, max_density_deviation: 0.5}
     variants:
       sph-adami: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2, delta: 0.1, alpha: 0.05}}
+      sph-adami-ld: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2, scheme: low_dissipation}}
       mps: {method: mps, set: {}}
   sloshing:
     set: {vtk: false, snapshot_dt: 0.5}
     variants:
       thesis-sph-adami: {case: sloshing, method: sph, set: {wall: adami, dp: 0.015, c0: 30, t_end: 2.6}}
+      thesis-sph-adami-ld: {case: sloshing, method: sph, set: {wall: adami, dp: 0.015, c0: 30, t_end: 2.6, scheme: low_dissipation}}
       thesis-mps: {case: sloshing, method: mps, set: {dp: 0.015, t_end: 2.6}}
       faltinsen-sph-adami: {case: sloshing_faltinsen, method: sph, set: {wall: adami, dp: 0.04, t_end: 2.0}}
+      faltinsen-sph-adami-ld: {case: sloshing_faltinsen, method: sph, set: {wall: adami, dp: 0.04, t_end: 2.0, scheme: low_dissipation}}
       spheric10-sph-adami: {case: sloshing_spheric10, method: sph, set: {wall: adami, dp: 0.009, t_end: 2.6}}
   wavemaker:
     set: {vtk: false, snapshot_dt: 4.0, depth: 0.3, dp: 0.03, c0: 17, alpha: 0.01, period: 1.5, wave_height: 0.03, flume_length: 3.0, t_end: 10.0, ramp_periods: 1, probes: "G1:1.2,0.3@eta;G2:1.8,0.3@eta"}
     variants:
       wall: {case: wavemaker, method: sph, set: {end: wall}}
       damping: {case: wavemaker, method: sph, set: {end: damping}}
+      damping-ld: {case: wavemaker, method: sph, set: {end: damping, alpha: 0.0, scheme: low_dissipation}}
   efficiency:
     bench: {sizes: [1], threads: [1, 2], repeats: 1, methods: [sph, mps]}
     accuracy:
