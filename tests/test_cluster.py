@@ -29,7 +29,8 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEFILE = ROOT / "workflows" / "Snakefile"
 QUICK = ROOT / "workflows" / "config" / "quick.yaml"
-# the studies the cluster runs: 8 jobs of four rule families, the report's included (the whole
+# the studies the cluster runs: 10 jobs of five rule families, the report's and the efficiency
+# benchmark's included (that one runs in every configuration) (the whole
 # quick workflow took 257 s through this one-node cluster against 114 s locally, five of its
 # studies 128 s: each job costs an sbatch, a job step and a snakemake start)
 SLURM_STUDIES = ("hydrostatic", "collision_sensitivity", "stability")
