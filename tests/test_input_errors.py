@@ -59,3 +59,25 @@ def test_console_script_exit_code_is_nonzero_on_bad_input(tmp_path):
                        cwd=tmp_path)  # not the source tree: it has no compiled _core
     assert r.returncode == 2 and "'cfl'" in r.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_every_case_default_is_an_allowed_value_for_every_method():
+    """A case's defaults apply to both methods' parameter sets: each resolved value must pass its
+    own parameter's check (a default outside the method's choices would be recorded as used)."""
+    from pcbench.cases import CASES
+    from pcbench.methods import METHODS
+    from pcbench.params import ParameterError
+    from pcbench.runner import resolve
+
+    bad = []
+    for name, case in CASES.items():
+        for method, module in METHODS.items():
+            values = resolve(name, method)[2]
+            for p in case.param_set(module.PARAMS, method).params:
+                if p.kind is list or values.get(p.name) is None:
+                    continue
+                try:
+                    p.convert(values[p.name])
+                except ParameterError as exc:
+                    bad.append((name, method, str(exc)))
+    assert not bad, bad

@@ -72,7 +72,8 @@ class StandingWave(Case):
         Param("t_end", 8.25, "s", "simulated time (8 periods at the defaults)", low=0.0, low_open=True,
               high=1e4),
     ]
-    defaults = {"c0": 15.0, "output_dt": 0.005, "snapshot_dt": 0.5, "wall": "adami"}
+    defaults = {"output_dt": 0.005, "snapshot_dt": 0.5}
+    method_defaults = {"sph": {"c0": 15.0, "wall": "adami"}}
     accuracy_defaults = {"t_end": 8.25}
     primary_metric = "viscosity_over_water"
 
