@@ -100,7 +100,7 @@ def cmd_resume(a) -> int:
     from .runner import check_resumable, resume
 
     check_resumable(a.dir, field="DIR")
-    res = resume(a.dir, progress=not a.quiet)
+    res = resume(a.dir, progress=not a.quiet, field="DIR")
     for entry in res.manifest.get("resumed_from", [])[-1:]:
         print(f"resumed from {entry['checkpoint']} (t = {entry['t']:.6g} s, step {entry['step']})")
     return _print_run_summary(res, Path(a.dir))

@@ -358,7 +358,7 @@ def folder_in_use(out: Path) -> bool:
 class _FolderLock:
     """Held while a process writes a run folder; the OS releases it when the process dies."""
 
-    def __init__(self, out: Path):
+    def __init__(self, out: Path, field: str = "out"):
         self._fh = open(out / LOCK_FILE, "a")
         try:
             import fcntl
@@ -368,7 +368,7 @@ class _FolderLock:
             fcntl.flock(self._fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError:
             self._fh.close()
-            raise ParameterError("out", f"{out} is being written by another pcbench process") from None
+            raise ParameterError(field, f"{out} is being written by another pcbench process") from None
 
     def release(self) -> None:
         self._fh.close()
@@ -873,7 +873,7 @@ def check_resumable(out: str | os.PathLike, field: str = "out") -> dict:
     return manifest
 
 
-def resume(out: str | os.PathLike, progress: bool = False) -> RunResult:
+def resume(out: str | os.PathLike, progress: bool = False, field: str = "out") -> RunResult:
     """Continue a killed or interrupted run from its latest checkpoint to ``t_end``.
 
     The case and solver are rebuilt from the manifest's parameters, rows and snapshots written
@@ -889,6 +889,8 @@ def resume(out: str | os.PathLike, progress: bool = False) -> RunResult:
         The run folder, written with ``checkpoint_dt`` > 0.
     progress : bool, optional
         Show a progress bar (tqdm) on stderr.
+    field : str, optional
+        The name the errors give the folder (``"DIR"`` for ``pcbench resume DIR``).
 
     Returns
     -------
@@ -914,16 +916,16 @@ def resume(out: str | os.PathLike, progress: bool = False) -> RunResult:
     mid-way.
     """
     out = Path(out)
-    manifest = check_resumable(out)
+    manifest = check_resumable(out, field=field)
     c, m, v = resolve(manifest["case"], manifest["method"], **manifest["parameters"])
     session = _Session(manifest["case"], manifest["method"], c, m, v)
-    lock = _FolderLock(out)
+    lock = _FolderLock(out, field=field)
     try:
-        solver_state, meta, arrays, used = _latest_readable_checkpoint(out)
+        solver_state, meta, arrays, used = _latest_readable_checkpoint(out, field=field)
         try:
             session.restore(solver_state, meta, arrays)
         except (ValueError, KeyError) as exc:
-            raise ParameterError("out", f"checkpoints/{used.name} does not fit the case rebuilt from "
+            raise ParameterError(field, f"checkpoints/{used.name} does not fit the case rebuilt from "
                                  f"the manifest ({exc})") from None
         for later in checkpoint_files(out):
             if later.name > used.name:
@@ -950,7 +952,7 @@ def resume(out: str | os.PathLike, progress: bool = False) -> RunResult:
         lock.release()
 
 
-def _latest_readable_checkpoint(out: Path):
+def _latest_readable_checkpoint(out: Path, field: str = "out"):
     """(solver state, meta, arrays, path) of the newest checkpoint that reads back."""
     problems = []
     for path in reversed(checkpoint_files(out)):
@@ -958,7 +960,7 @@ def _latest_readable_checkpoint(out: Path):
             return (*read_checkpoint(path), path)
         except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as exc:  # damaged: the one before
             problems.append(f"{path.name}: {exc}")
-    raise ParameterError("out", f"no readable checkpoint in {out / 'checkpoints'} ({'; '.join(problems)})")
+    raise ParameterError(field, f"no readable checkpoint in {out / 'checkpoints'} ({'; '.join(problems)})")
 
 
 def load(out: str | os.PathLike) -> RunResult:

@@ -142,6 +142,19 @@ def test_resume_refuses_completed_runs_and_runs_without_checkpoints(tmp_path, ca
     assert main(["resume", str(tmp_path / "nothing")]) == 2
 
 
+def test_resume_with_only_damaged_checkpoints_names_DIR_and_each_checkpoint(tmp_path, capsys):
+    r = pcbench.run("dambreak", out=tmp_path / "r", **TINY, t_end=0.02, output_dt=0.005, checkpoint_dt=0.005)
+    (r.out / "manifest.json").write_text(json.dumps(dict(r.manifest, status="running")))  # as if killed
+    damaged = sorted((r.out / "checkpoints").glob("*.npz"))
+    assert damaged
+    for f in damaged:
+        f.write_bytes(b"not a checkpoint")
+    assert main(["resume", str(r.out)]) == 2
+    err = capsys.readouterr().err
+    assert "'DIR'" in err and "no readable checkpoint" in err
+    assert all(f.name in err for f in damaged)
+
+
 def test_run_into_a_folder_that_holds_a_run_is_refused(tmp_path, capsys):
     first = pcbench.run("dambreak", out=tmp_path / "r", **TINY, t_end=0.01)
     before = (first.out / "manifest.json").read_text()
