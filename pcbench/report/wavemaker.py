@@ -275,6 +275,10 @@ def _runtime_against_error(sec: Section, report: Path, runs: list) -> None:
                                                                     "wall s", "threads", "ns/particle/step",
                                                                     "H_m0 [m]", "error %", "zero-crossing H [m]",
                                                                     "zero-crossing T [s]"], rows))
+    sec.notes.append("The reference here is the most resolved run, not an answer: at fixed alpha the artificial "
+                     "viscosity alpha c0 h / 8 grows with c0, so the finest dp at the largest c0 is also the "
+                     "most damped point of the grid, and errors against it measure the grid's sensitivity to c0 "
+                     "as much as its convergence.")
     sec.notes.append(f"Cheapest setting within 5 % of the most resolved run's wave height: c0 = {cheapest[2]:g} m/s, "
                      f"dp = {cheapest[3]:g} m ({cheapest[0] / 1e9:.2f}e9 particle-steps, {cheapest[7]:.0f} s, against "
                      f"{ref[0] / 1e9:.2f}e9, {ref[7]:.0f} s).")
