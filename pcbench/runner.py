@@ -493,7 +493,7 @@ class _Session:
         if not names:
             return
         solver = self.solver
-        columns = set(self._method_columns(solver)) | set(self._columns(0.0, solver.state(), forces=None))
+        columns = set(self._method_columns(solver)) | set(self._columns(0.0, solver.state()))
         columns |= {f"wall_pair_force_{axis}_{group.name}" for group in self.geom.wall_groups for axis in "xy"}
         clash = sorted(names & columns)
         if clash:
@@ -510,8 +510,8 @@ class _Session:
             d["collisions_interval"] = d.pop("collisions")
         return d
 
-    def _columns(self, t: float, state: dict, forces) -> dict:
-        """Every column of a row but the probes' and the method's own."""
+    def _columns(self, t: float, state: dict) -> dict:
+        """Every column of a row but the wall pair forces', the probes' and the method's own."""
         solver, v = self.solver, self.v
         row = {"t": t, "dt": solver.last_dt, "step": solver.step_count}
         row.update(self.c.diagnostics(v, self.geom, state))
@@ -523,7 +523,14 @@ class _Session:
             jx, jy = solver.collision_impulse(g)
             row[f"collision_impulse_x_{group.name}"], row[f"collision_impulse_y_{group.name}"] = jx, jy
         row["particles_out"] = solver.particles_out  # fluid removed: left the domain or the density bounds (cumulative)
-        if forces is not None:  # the load of each wall group through the pair terms (SPH)
+        return row
+
+    def record(self, t: float) -> dict:
+        solver = self.solver
+        state = solver.state()
+        row = self._columns(t, state)
+        forces = None
+        if solver.has_wall_pair_forces:  # the load of each wall group through the pair terms (SPH)
             forces = tuple(np.asarray(a) for a in solver.wall_pair_forces())
             wall = np.isin(state["kind"], (WALL, DUMMY))  # removed particles (KIND_OUT) have no group
             ng = len(self.geom.wall_groups)
@@ -531,13 +538,6 @@ class _Session:
                 tot = np.bincount(state["group"][wall], weights=a[wall], minlength=ng)
                 for g, group in enumerate(self.geom.wall_groups):
                     row[f"wall_pair_force_{axis}_{group.name}"] = float(tot[g])
-        return row
-
-    def record(self, t: float) -> dict:
-        solver = self.solver
-        state = solver.state()
-        forces = tuple(np.asarray(a) for a in solver.wall_pair_forces()) if solver.has_wall_pair_forces else None
-        row = self._columns(t, state, forces)
         row.update(self.probe_set.read(solver, state, forces))  # probe columns in the user's order
         row.update(self._method_columns(solver))
         self.rows.append(row)
