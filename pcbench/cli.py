@@ -8,7 +8,7 @@ import json
 import sys
 from pathlib import Path
 
-from .params import PROBE_KINDS, PROBE_SYNTAX, ParameterError, format_probes
+from .params import PROBE_KINDS, PROBE_SYNTAX, ParameterError, format_default
 
 
 def _parse_sets(items: list[list[str]] | None) -> dict:
@@ -124,14 +124,7 @@ def cmd_params(a) -> int:
     print(f"{a.case} ({a.method}): {c.description}")
     print(f"{'name':24} {'default':>12} {'unit':8} {'allowed':30} description")
     for p in ps.params:
-        d = p.default
-        if isinstance(d, float):
-            ds = f"{d:.6g}"
-        elif isinstance(d, list):  # probes
-            ds = format_probes(d) or "none"
-        else:
-            ds = str(d)
-        print(f"{p.name:24} {ds:>12} {p.unit:8} {p.allowed():30} {p.doc}")
+        print(f"{p.name:24} {format_default(p.default):>12} {p.unit:8} {p.allowed():30} {p.doc}")
     if "probes" in ps:
         print(f"\nprobes: {PROBE_SYNTAX}")
         for kind, what in PROBE_KINDS.items():

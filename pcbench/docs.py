@@ -10,7 +10,7 @@ import argparse
 import os
 from pathlib import Path
 
-from .params import Param, format_probes
+from .params import Param, format_default
 
 
 class DocsError(RuntimeError):
@@ -25,17 +25,6 @@ def md_escape(text: str) -> str:
     math) would read as markup is backslash-escaped, line breaks become spaces."""
     text = " ".join(str(text).split())
     return "".join("\\" + ch if ch in _MD_SPECIAL else ch for ch in text)
-
-
-def format_default(value) -> str:
-    """A parameter default as `pcbench params` prints it."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, float):
-        return f"{value:.6g}"
-    if isinstance(value, list):  # probes
-        return format_probes(value) or "none"
-    return str(value)
 
 
 def _code(text: str) -> str:

@@ -155,6 +155,18 @@ PROBE_SYNTAX = ("NAME:X,Y[@fluid|@wall|@force|@eta][~GROUP], ';'-separated. ~GRO
                 "at t = 0) and the point moves with it; wall probes move with their wall particles")
 
 
+def format_default(value) -> str:
+    """A parameter value as `pcbench params` and the parameter reference print it (booleans as
+    the accepted input true / false, floats to 6 significant digits, probes in their syntax)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    if isinstance(value, list):  # probes
+        return format_probes(value) or "none"
+    return str(value)
+
+
 def format_probes(probes: list[dict]) -> str:
     """The probe list in its own syntax (the inverse of parse_probes)."""
     out = []
