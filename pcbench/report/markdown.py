@@ -2,45 +2,43 @@
 validation pages of the documentation are built from it, so their numbers come from the runs."""
 from __future__ import annotations
 
-import datetime as _dt
 import os
-import platform
 from pathlib import Path
 
-from .. import __version__
-from ..runner import git_commit
+from ..docs import md_escape
+from .html import report_meta, study_sections
 from .model import Section
-from .registry import all_studies
 
 
-def _cell(value) -> str:
-    """One table cell: no line breaks, pipes escaped."""
-    return str(value).replace("\n", " ").replace("|", "\\|")
+class Markup(str):
+    """Text that is Markdown already (not escaped in a table cell)."""
 
 
 def _table(columns, rows) -> list[str]:
-    out = ["| " + " | ".join(_cell(c) for c in columns) + " |",
+    def cell(c):
+        return c if isinstance(c, Markup) else md_escape(c)
+    out = ["| " + " | ".join(cell(c) for c in columns) + " |",
            "|" + "---|" * len(columns)]
-    out += ["| " + " | ".join(_cell(c) for c in row) + " |" for row in rows]
+    out += ["| " + " | ".join(cell(c) for c in row) + " |" for row in rows]
     return out
 
 
 def section_markdown(s: Section, heading: str = "##") -> str:
     """One study as Markdown: intro, figures, reference data, tables, thresholds with verdicts, runs."""
-    lines = [f"{heading} {s.title}", "", s.intro, ""]
+    lines = [f"{heading} {md_escape(s.title)}", "", md_escape(s.intro), ""]
     for f in s.figures:
-        lines += [f"![{_cell(f.caption)}]({f.file})", "", f"*{f.caption.strip()}*", ""]
+        lines += [f"![{md_escape(f.caption)}]({f.file})", "", f"*{md_escape(f.caption)}*", ""]
     if s.provenance:
-        lines += ["Reference data:", ""] + [f"- {p}" for p in s.provenance] + [""]
+        lines += ["Reference data:", ""] + [f"- {md_escape(p)}" for p in s.provenance] + [""]
     for t in s.tables:
-        lines += [f"**{t.caption}**", ""] + _table(t.columns, t.rows) + [""]
+        lines += [f"**{md_escape(t.caption)}**", ""] + _table(t.columns, t.rows) + [""]
     if s.thresholds:
         npass = sum(t.passed for t in s.thresholds)
         lines += [f"**Acceptance thresholds** ({npass} of {len(s.thresholds)} pass)", ""]
         lines += _table(["check", "measured", "threshold", "verdict"],
                         [[t.name, f"{t.measured:.4g}", f"{t.comparison} {t.limit:.4g}",
-                          "pass" if t.passed else "**FAIL**"] for t in s.thresholds]) + [""]
-    lines += [n + "\n" for n in s.notes]
+                          "pass" if t.passed else Markup("**FAIL**")] for t in s.thresholds]) + [""]
+    lines += [md_escape(n) + "\n" for n in s.notes]
     if s.runs:
         lines += [f"**Runs** ({len(s.runs)})", ""]
         lines += _table(["run", "method", "status", "particles", "steps", "threads", "step loop s",
@@ -74,14 +72,13 @@ def write_markdown_report(results: str | os.PathLike, out: str | os.PathLike | N
     results = Path(results)
     folder = Path(out) if out else results / "report"
     folder.mkdir(parents=True, exist_ok=True)
-    sections = [s for s in (study(results, folder) for study in all_studies()) if s is not None]
-    commit = git_commit()
-    meta = (f"pcbench {__version__}" + (f", commit `{commit[:12]}`" if commit != "unknown" else "")
-            + f"; generated {_dt.datetime.now().isoformat(timespec='seconds')} on {platform.node()} "
-            f"({platform.machine()}, {os.cpu_count()} cpus) from the results folder `{results.name}`.")
-    lines = ([f"# {title}", ""] if title else []) + [meta, ""]
-    lines += [f"- {s.title}: " + (f"{sum(t.passed for t in s.thresholds)} of {len(s.thresholds)} thresholds pass"
-                                  if s.thresholds else "figures and tables, no thresholds")
+    sections = study_sections(results, folder)
+    meta = report_meta(results)
+    made = (f"pcbench {meta['version']}" + (f", commit `{meta['commit'][:12]}`" if meta["commit"] != "unknown" else "")
+            + f"; generated {meta['date']} on {md_escape(meta['machine'])} from the results folder `{results.name}`.")
+    lines = ([f"# {title}", ""] if title else []) + [made, ""]
+    lines += [f"- {md_escape(s.title)}: " + (f"{sum(t.passed for t in s.thresholds)} of {len(s.thresholds)} thresholds pass"
+                                             if s.thresholds else "figures and tables, no thresholds")
               for s in sections] + [""]
     lines += [section_markdown(s) for s in sections]
     page = folder / name
