@@ -123,6 +123,12 @@ def thesis_dambreak_sph(tmp_path_factory):
                                snapshot_dt=0.05))
 
 
+def snakemake(*args, cwd) -> subprocess.CompletedProcess:
+    """The project's workflow (workflows/Snakefile) with these arguments, run in `cwd`."""
+    return subprocess.run(["snakemake", "-s", str(ROOT / "workflows" / "Snakefile"), *args], cwd=cwd,
+                          capture_output=True, text=True, timeout=3000)
+
+
 @pytest.fixture(scope="session")
 def quick_workflow(tmp_path_factory) -> Path:
     """The workflow's quick configuration run once for the session (the workflow tests and the
@@ -131,8 +137,18 @@ def quick_workflow(tmp_path_factory) -> Path:
     if shutil.which("snakemake") is None:
         pytest.skip("snakemake not installed")
     wd = tmp_path_factory.mktemp("wf")
-    r = subprocess.run(["snakemake", "-s", str(ROOT / "workflows" / "Snakefile"), "--cores", "2", "--configfile",
-                        str(ROOT / "workflows" / "config" / "quick.yaml")], cwd=wd, capture_output=True, text=True,
-                       timeout=3000)
+    r = snakemake("--cores", "2", "--configfile", str(ROOT / "workflows" / "config" / "quick.yaml"), cwd=wd)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     return wd
+
+
+def headless_chromium(url: str, profile) -> "subprocess.CompletedProcess | None":
+    """Open `url` in headless Chromium and dump its DOM after the page's load events (stdout;
+    console messages and failed loads on stderr); None where no Chromium is installed."""
+    exe = next((shutil.which(n) for n in ("chromium", "chromium-browser", "google-chrome") if shutil.which(n)), None)
+    if exe is None:
+        return None
+    return subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
+                           f"--user-data-dir={profile}", "--enable-logging=stderr", "--v=0",
+                           "--virtual-time-budget=5000", "--dump-dom", url],
+                          capture_output=True, text=True, timeout=120)

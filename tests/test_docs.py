@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import re
 import shutil
-import subprocess
 from html import unescape
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
@@ -16,6 +15,8 @@ from pcbench.cases import CASES
 from pcbench.cli import build_parser
 from pcbench.docs import DocsError, _subcommands, build_docs, md_escape
 from pcbench.methods import METHODS
+
+from conftest import headless_chromium
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
@@ -129,23 +130,11 @@ def test_markdown_escape_keeps_parameter_text_literal():
     assert md_escape("n < beta1 n0 | P_min * 2 $x$") == r"n \< beta1 n0 \| P\_min \* 2 \$x\$"
 
 
-def _chromium():
-    for name in ("chromium", "chromium-browser", "google-chrome"):
-        if shutil.which(name):
-            return shutil.which(name)
-    return None
-
-
 @pytest.mark.parametrize("page", ["index.html", "validation/results.html"])
 def test_docs_page_opens_in_headless_chromium_without_console_errors(built_docs, tmp_path, page):
-    exe = _chromium()
-    if exe is None:
+    r = headless_chromium((built_docs / page).as_uri(), tmp_path / "profile")
+    if r is None:
         pytest.skip("chromium not installed (.ci/run installs it)")
-    url = (built_docs / page).as_uri()
-    r = subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
-                        f"--user-data-dir={tmp_path / 'profile'}", "--enable-logging=stderr", "--v=0",
-                        "--virtual-time-budget=5000", "--dump-dom", url],
-                       capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr[-2000:]
     assert "<h1>" in r.stdout or "<h1 " in r.stdout
     console = [ln for ln in r.stderr.splitlines() if "CONSOLE" in ln or "Uncaught" in ln

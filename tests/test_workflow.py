@@ -3,14 +3,14 @@ incremental rerun, and the report rendered in headless Chromium."""
 import re
 import shutil
 from html import unescape
-import subprocess
 from pathlib import Path
 
 import pytest
 import yaml
 
+from conftest import headless_chromium, snakemake
+
 ROOT = Path(__file__).resolve().parents[1]
-SNAKEFILE = ROOT / "workflows" / "Snakefile"
 QUICK = ROOT / "workflows" / "config" / "quick.yaml"
 # every rule of every study file (a new study is one more rules file: nothing to list here)
 STUDY_RULES = sorted({m for f in (ROOT / "workflows" / "rules").glob("*.smk")
@@ -19,11 +19,6 @@ STUDY_RULES = sorted({m for f in (ROOT / "workflows" / "rules").glob("*.smk")
 QUICK_STUDIES = sorted(yaml.safe_load(QUICK.read_text())["studies"])
 
 pytestmark = pytest.mark.skipif(shutil.which("snakemake") is None, reason="snakemake not installed")
-
-
-def snakemake(*args, cwd):
-    return subprocess.run(["snakemake", "-s", str(SNAKEFILE), *args], cwd=cwd, capture_output=True,
-                          text=True, timeout=3000)
 
 
 def test_workflow_lint_is_clean(tmp_path):
@@ -127,23 +122,12 @@ def test_quick_workflow_second_run_has_nothing_to_do(quick_report):
     assert "Nothing to be done" in r.stdout + r.stderr
 
 
-def _chromium():
-    for name in ("chromium", "chromium-browser", "google-chrome"):
-        if shutil.which(name):
-            return shutil.which(name)
-    return None
-
-
 @pytest.mark.acceptance
 def test_report_renders_in_headless_chromium_without_missing_resources(quick_report, tmp_path):
-    exe = _chromium()
-    if exe is None:
-        pytest.skip("chromium not installed (.ci/run installs it)")
     index = quick_report / "results-quick" / "report" / "index.html"
-    r = subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
-                        f"--user-data-dir={tmp_path / 'profile'}", "--enable-logging=stderr", "--v=0",
-                        "--virtual-time-budget=5000", "--dump-dom", index.as_uri()],
-                       capture_output=True, text=True, timeout=120)
+    r = headless_chromium(index.as_uri(), tmp_path / "profile")
+    if r is None:
+        pytest.skip("chromium not installed (.ci/run installs it)")
     assert r.returncode == 0, r.stderr[-2000:]
     m = re.search(r'data-images-ok="(\d+)/(\d+)"', r.stdout)
     assert m, "the report's load check did not run"
