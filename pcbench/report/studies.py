@@ -475,7 +475,8 @@ def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> Non
         if r.timeseries["t"].iloc[-1] < 5.0 * T:
             continue
         m = runup_summary(r.timeseries, v, 3.0 * T, 5.0 * T)
-        by_dp.setdefault(v["dp"], {})[_label(r)] = m["wall_load"]
+        if v.get("scheme", "thesis") == "thesis":  # the methods' comparison below: the thesis' schemes
+            by_dp.setdefault(v["dp"], {})[_label(r)] = m["wall_load"]
         pair = f"{m['wall_force_sensor']:.0f}" if np.isfinite(m["wall_force_sensor"]) else "-"
         rows.append([_label(r), f"{v['dp']:g}", f"{m['wall_force_pressure']:.0f}", pair, f"{m['wall_force_collision']:.0f}",
                      f"{m['wall_load']:.0f}", f"{m['balance']:.0f}", f"{m['ratio_load']:.3f}",
@@ -511,7 +512,7 @@ def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> Non
         ["run", "dp", "pressure", "force sensor", "collision", "load", "balance", "ratio", "depth / Ritter (m)",
          "velocity / Ritter (m/s)", "run-up (m)", "energy lost (%)"], rows))
     for dp, forces in sorted(by_dp.items()):
-        sph = next((f for k, f in forces.items() if k.startswith("SPH-ADAMI") and "[" not in k), None)  # thesis scheme
+        sph = next((f for k, f in forces.items() if k.startswith("SPH-ADAMI")), None)
         if sph and "MPS" in forces:
             sec.thresholds.append(Threshold(f"dp {dp:g}: |MPS wall load / SPH-Adami wall load - 1|",
                                             abs(forces["MPS"] / sph - 1.0), 0.10))
