@@ -352,7 +352,10 @@ def compare_cores(cores: list[str], sizes, threads, steps, warmup, repeats, meth
                     cmd += ["--set", *sets]
                 for v in variants or []:
                     cmd += ["--variant", v]
-                done = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                # cwd: not the caller's, which may be a source tree whose pcbench (no compiled _core) would
+                # shadow the installed one for `python -m`
+                done = subprocess.run(cmd, env=env, cwd=tmp, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                      text=True)
                 if done.returncode != 0:
                     last = (done.stderr.strip().splitlines() or ["no message"])[-1]
                     raise RuntimeError(f"--compare-core: the benchmark on {name} failed: {last}")
