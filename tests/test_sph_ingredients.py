@@ -6,8 +6,9 @@
   - thesis scheme (alpha 0.1): nu_eff 2.84e-3 m^2/s, 1.07x the artificial viscosity's own
     alpha h c0 / 8 = 2.65e-3 (2838x water); at dp 0.02 / 0.005 (4 s) it reads 3.7e-3 / 3.5e-3
     where alpha h c0 / 8 gives 5.3e-3 / 1.3e-3: past dp 0.01 another sink, not alpha, dominates.
-  - low-dissipation set (alpha 0, laminar nu 1e-6, Fourtakas delta 0.1, shifting A 2): nu_eff
-    3.1e-4 (308x water), 9.2x below the thesis scheme but 60x above the 5x-water target. Without
+  - low-dissipation set (alpha 0, laminar nu 1e-6, Fourtakas delta 0.1, shifting A 2 on every 4th
+    step): nu_eff 1.1e-4 (110x water), 24x below the thesis scheme's alpha h c0 / 8 but 22x above
+    the 5x-water target; with shifting on every step 308x (9.2x below). Without
     shifting the same set turns noisy after 5 s (kinetic-energy peaks grow: nu_eff reads -537x).
     In still water (a = 1e-7 m) this set's kinetic energy rises from 9e-6 J to 3e-4 J within
     2.5 s: motion a still tank should not have, the noise floor that limits the decay reading.
@@ -32,7 +33,8 @@ from pcbench.runner import resolve
 
 from conftest import G, RHO, STILL_TANK, require_ok, run_case, still_tank_wall_error
 
-LOW_DISSIPATION = {"alpha": 0.0, "nu": 1e-6, "delta": 0.1, "diffusion": "fourtakas", "shifting": 2.0}
+LOW_DISSIPATION = {"alpha": 0.0, "nu": 1e-6, "delta": 0.1, "diffusion": "fourtakas", "shifting": 2.0,
+                   "shifting_every": 4}
 WAVE = {"dp": 0.01, "t_end": 8.25}
 
 
@@ -65,21 +67,21 @@ def test_standing_wave_decay_of_the_thesis_scheme_matches_its_artificial_viscosi
 
 
 @pytest.mark.acceptance
-def test_low_dissipation_set_reads_a_tenth_of_the_thesis_numerical_viscosity_on_the_standing_wave(low_dissipation_wave):
-    """Measured 308x water against the thesis scheme's 2838x (ratio 9.2); gates: at most 462x water
-    (1.5x the measured) and at least 6x below the thesis scheme's alpha h c0 / 8."""
+def test_low_dissipation_set_numerical_viscosity_at_least_16x_below_the_thesis_scheme_on_the_standing_wave(low_dissipation_wave):
+    """Measured 110x water against the thesis scheme's alpha h c0 / 8 = 2652x (ratio 24); gates: at
+    most 165x water (1.5x the measured) and at least 16x below the thesis scheme's (24 / 1.5)."""
     m = wave_metrics(low_dissipation_wave)
     v = resolve("standing_wave", "sph", alpha=0.1, **WAVE)[2]
     thesis = 0.1 * v["h_factor"] * v["dp"] * v["c0"] / 8.0 / 1e-6
     print(f"low-dissipation set: nu_eff {m['viscosity_over_water']:.1f}x water (thesis alpha h c0/8: "
           f"{thesis:.0f}x), period error {m['period_error']:.4f}")
-    assert 0.0 < m["viscosity_over_water"] <= 462.0
-    assert m["viscosity_over_water"] * 6.0 <= thesis
+    assert 0.0 < m["viscosity_over_water"] <= 165.0
+    assert m["viscosity_over_water"] * 16.0 <= thesis
 
 
 @pytest.mark.acceptance
 @pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="308x water measured: the still-water noise floor of the set (module docstring) "
+                   reason="110x water measured: the still-water noise floor of the set (module docstring) "
                           "limits it; the mission asks at most 5x at 20 particles per depth")
 def test_low_dissipation_set_numerical_viscosity_at_most_5x_water_at_20_particles_per_depth(low_dissipation_wave):
     assert wave_metrics(low_dissipation_wave)["viscosity_over_water"] <= 5.0
@@ -173,10 +175,39 @@ def test_particle_order_diagnostics_read_1_dp_on_the_starting_lattice_and_stay_o
                                                                                        low_dissipation_wave):
     """nn_p10 and nn_min (nearest-neighbour distance, in dp) are exactly 1 at t = 0 (the lattice).
     Through the standing wave (8 s) the least nn_p10 / nn_min measured 0.985 / 0.954 (thesis) and
-    0.950 / 0.714 (low dissipation); gates 0.9 / 0.6. The mission's long-run bounds (0.7 / 0.3
+    0.949 / 0.639 (low dissipation; 0.950 / 0.714 with shifting on every step); gates 0.9 / 0.6. The mission's long-run bounds (0.7 / 0.3
     after 5e5 steps of a forced shallow tank) are a workflow-length run, not gated here."""
     ts = (thesis_wave if scheme == "thesis" else low_dissipation_wave).timeseries
     assert ts["nn_p10"].iloc[0] == pytest.approx(1.0, abs=1e-9)
     assert ts["nn_min"].iloc[0] == pytest.approx(1.0, abs=1e-9)
     print(f"{scheme}: nn_p10 min {ts['nn_p10'].min():.3f}, nn_min min {ts['nn_min'].min():.3f} (dp)")
     assert ts["nn_p10"].min() >= 0.9 and ts["nn_min"].min() >= 0.6
+
+
+@pytest.mark.parametrize("every", [1, 3])
+def test_shifting_every_n_steps_moves_particles_only_on_every_nth_step(every):
+    """shifting_every = N: the shift (seen as the energy it changes, booked per stage) acts on steps
+    N, 2N, ... only, and with N times the one-step displacement: on the dam break's first steps
+    (the column accelerating from rest, so |v| grows linearly) step N's shift changes the energy
+    by about N times what a one-step shift does at the same step."""
+    def solver(n):
+        c, m, v = resolve("dambreak", "sph", dp=0.02, scheme="low_dissipation", shifting_every=n)
+        s = m.build_solver(v, c.build(v))
+        return s
+    s = solver(every)
+    booked = []
+    for _ in range(2 * every):
+        assert s.advance(1e9, 1).status.ok
+        booked.append(s.energy_budget()["shifting"])
+    changes = np.diff([0.0] + booked)
+    acting = [k + 1 for k, d in enumerate(changes) if d != 0.0]
+    assert acting == [every, 2 * every]
+    if every > 1:  # the N-step shift against a shift every step, each taken at step N
+        one = solver(1)
+        for _ in range(every - 1):
+            one.advance(1e9, 1)
+        before = one.energy_budget()["shifting"]
+        one.advance(1e9, 1)
+        single = one.energy_budget()["shifting"] - before
+        print(f"shift energy at step {every}: every {every} {changes[every - 1]:.3e}, every step {single:.3e} J/m")
+        assert changes[every - 1] / single == pytest.approx(every, rel=0.2)

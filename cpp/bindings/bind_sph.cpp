@@ -35,6 +35,7 @@ void register_sph(py::module_& m) {
       .def_readwrite("pair_pressure", &SPHParams::pair_pressure)
       .def_readwrite("riemann_flux", &SPHParams::riemann_flux)
       .def_readwrite("shifting", &SPHParams::shifting)
+      .def_readwrite("shifting_every", &SPHParams::shifting_every)
       .def_readwrite("shepard_every", &SPHParams::shepard_every)
       .def_readwrite("verlet_reset_every", &SPHParams::verlet_reset_every)
       .def_readwrite("integrator", &SPHParams::integrator)

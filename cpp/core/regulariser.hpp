@@ -6,6 +6,7 @@
 // empty loop per step.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/cell_list.hpp"
@@ -20,6 +21,7 @@ struct RegulariserContext {
   const CellList& cells;                 ///< built for this step's positions (before the update)
   const std::vector<WallGroup>& groups;
   double dp, dt;
+  std::int64_t step;                     ///< the step just taken, counted from 1
 };
 
 class Regulariser {

@@ -70,7 +70,7 @@ void Solver::end_step(double dt) {
   const bool staged = !modifiers_.empty() || (kOptionalTermsCompiled && !regularisers_.empty());
   double e = staged ? fluid_mechanical_energy() : 0.0;
   if constexpr (kOptionalTermsCompiled) {
-    RegulariserContext ctx{s_, cells_, groups_, dp_, dt};
+    RegulariserContext ctx{s_, cells_, groups_, dp_, dt, step_};
     for (auto& r : regularisers_) {
       ScopedPhase ph(timers_, r->name());
       r->apply(ctx);

@@ -4,7 +4,9 @@
 // and 11 with the diffusion coefficient of Skillen et al. (2013):
 //   dr_i = -D grad C_i,  grad C_i = sum_j V_j (1 + R (W_ij / W(dp))^4) grad_i W_ij,  R = 0.2,
 //   D = A h |v_i| dt,
-// so a fluid at rest is never shifted. Free surface (Lind et al. 2012 sec. 3.3): a particle is
+// so a fluid at rest is never shifted. With `every` = N > 1 the shift is applied on every N-th
+// step only, with D = A h |v_i| N dt: the same displacement per unit time at 1/N of the cost
+// (the distribution drifts for N - 1 steps between two corrections). Free surface (Lind et al. 2012 sec. 3.3): a particle is
 // on the surface where div r = -sum_j V_j r_ij . grad_i W_ij < 1.5 (2 in the bulk; Lee et al.
 // 2008), and on the surface or next to it (a surface particle within 2h) only the component of
 // dr tangential to the surface is kept, n = -grad C / |grad C|. |dr| is capped at 0.1 dp.
@@ -23,7 +25,8 @@ namespace pcbench::sph {
 template <class K>
 class ParticleShifting final : public Regulariser {
  public:
-  ParticleShifting(const K& kernel, double h, double A) : k_(kernel), h_(h), A_(A) {}
+  ParticleShifting(const K& kernel, double h, double A, int every = 1)
+      : k_(kernel), h_(h), A_(A), every_(std::max(every, 1)) {}
   const char* name() const override { return "shifting"; }
   std::size_t heap_bytes() const override {
     return (gx_.capacity() + gy_.capacity() + sx_.capacity() + sy_.capacity() + div_.capacity() + vol_.capacity()) *
@@ -32,6 +35,7 @@ class ParticleShifting final : public Regulariser {
   }
 
   void apply(RegulariserContext& c) override {
+    if (c.step % every_ != 0) return;
     ParticleStore& s = c.s;
     const std::size_t n = s.size();
     gx_.assign(n, 0.0); gy_.assign(n, 0.0); sx_.assign(n, 0.0); sy_.assign(n, 0.0);
@@ -102,18 +106,18 @@ class ParticleShifting final : public Regulariser {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       if (s.kind[i] != FLUID) continue;
-      const double speed = std::hypot(s.vx[i], s.vy[i]);
+      const double speed = std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);  // not hypot: a libm call
       if (!(speed > 0.0)) continue;
-      const double D = A_ * h_ * speed * c.dt;
+      const double D = A_ * h_ * speed * c.dt * every_;
       double dx = -D * gx_[i], dy = -D * gy_[i];
       if (near_[i]) {
-        const double g = std::hypot(gx_[i], gy_[i]);
+        const double g = std::sqrt(gx_[i] * gx_[i] + gy_[i] * gy_[i]);
         if (g > 0.0) {
           const double nx = -gx_[i] / g, ny = -gy_[i] / g, dn = dx * nx + dy * ny;
           dx -= dn * nx; dy -= dn * ny;
         }
       }
-      const double len = std::hypot(dx, dy);
+      const double len = std::sqrt(dx * dx + dy * dy);
       if (len > cap) { dx *= cap / len; dy *= cap / len; }
       sx_[i] = dx; sy_[i] = dy;
     }
@@ -124,6 +128,7 @@ class ParticleShifting final : public Regulariser {
  private:
   K k_;
   double h_, A_;
+  int every_;
   std::vector<double> gx_, gy_, sx_, sy_, div_, vol_;
   std::vector<std::uint8_t> surface_, near_;
 };

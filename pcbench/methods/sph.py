@@ -11,11 +11,13 @@ from .walls import attach_case
 
 # Presets of pair terms (what `scheme=NAME` sets where the run does not): low_dissipation =
 # Fourtakas density diffusion, laminar viscosity of water in place of the artificial one, particle
-# shifting; riemann = the Riemann pair pressure (its own continuity flux, no delta term) with the
+# shifting on every 4th step (at a quarter of its cost: on the standing wave it dissipates less
+# than shifting every step, on the dam-break front it reads the same); riemann = the Riemann pair pressure (its own continuity flux, no delta term) with the
 # laminar viscosity of water and particle shifting, on the predictor-corrector integrator.
 SCHEMES = {
     "thesis": {},
-    "low_dissipation": {"alpha": 0.0, "nu": 1.0e-6, "delta": 0.1, "diffusion": "fourtakas", "shifting": 2.0},
+    "low_dissipation": {"alpha": 0.0, "nu": 1.0e-6, "delta": 0.1, "diffusion": "fourtakas", "shifting": 2.0,
+                        "shifting_every": 4},
     "riemann": {"pair_pressure": "riemann", "alpha": 0.0, "nu": 1.0e-6, "delta": 0.0, "shifting": 2.0,
                 "integrator": "predictor_corrector"},
 }
@@ -67,6 +69,8 @@ PARAMS = ParamSet([
     Param("shifting", 0.0, "-", "particle shifting coefficient A (Lind et al. 2012 eq 9-11, D = A h |v| dt "
           "of Skillen et al. 2013; tangential only at the free surface); 0 = off, 2 is usual",
           low=0.0, high=10.0, cpp=True),
+    Param("shifting_every", 1, "steps", "apply particle shifting on every N-th step only, with the "
+          "displacement of N steps (D = A h |v| N dt): 1/N of its cost", kind=int, low=1, high=20, cpp=True),
     Param("shepard_every", 0, "steps", "Shepard density filter (eq 20) every N steps; 0 = off",
           kind=int, low=0, cpp=True),
     Param("gamma", 7.0, "-", "Tait exponent (eq 29)", low=1.0, high=10.0, cpp=True),
