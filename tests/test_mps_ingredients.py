@@ -152,6 +152,12 @@ def _runup(r):
     print(f"MPS Buchner dp 0.02, dynamic stabilisation, no fluid collisions: energy lost before impact "
           f"{s['energy_loss']:.2%} (measured {BUCHNER_MEASURED['energy_loss']:.1%}), wall load / balance "
           f"{s['ratio_load']:.3f} (measured {BUCHNER_MEASURED['ratio_load']:.3f})")
+    ts = r.timeseries
+    row = ts.iloc[int(np.argmin(np.abs(ts["t"] - s["t_arrival"])))]
+    released = ts["potential_energy"].iloc[0] - row["potential_energy"]
+    print("  until the front meets the wall, share of the released energy: " + ", ".join(
+        f"{k} {sign * row['energy_' + k] / released:.1%}"
+        for k, sign in (("stabilisation", -1), ("collision", -1), ("scheme_loss", 1))))
     return s
 
 
