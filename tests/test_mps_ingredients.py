@@ -214,3 +214,28 @@ def test_every_case_runs_without_the_fluid_collision_model_under_dynamic_stabili
     print(f"{case}: dynamic stabilisation: completed to t = {r.timeseries.t.max():.3f} s, crossed walls "
           f"{int(r.timeseries.crossed_walls.max())}, {r.manifest['steps']} steps")
     assert r.timeseries.crossed_walls.max() == 0
+
+
+@pytest.fixture(scope="module")
+def buchner_ds_rigid_guard(tmp_path_factory):
+    return require_ok(run_case("buchner", tmp_path_factory.mktemp("bu-ds-rigid"), "mps", dp=0.02, t_end=BUCHNER_T_END,
+                               max_density_deviation=0.5, snapshot_dt=1.0, collision_wall="rigid", collision_b=1.0,
+                               **DS))
+
+
+@pytest.mark.acceptance
+def test_mps_buchner_elastic_wall_guard_takes_no_energy_but_the_run_up_loses_no_less(buchner_ds, buchner_ds_rigid_guard):
+    """The wall contact guard as an elastic collision with a rigid wall (collision_wall rigid, b 1)
+    instead of eq 35's equal masses. Measured at dp 0.02 under dynamic stabilisation: the guard's
+    share of the released energy -0.7 % (it gives some back; equal masses 11.7 %), yet the run-up
+    loses 33.3 % before impact (equal masses 24.3 %): the stabilisation and the scheme take what the
+    guard no longer does. The wall load / momentum balance reads 0.973 (equal masses 0.771).
+    Gates: the guard takes at most 1 % of the released energy, the loss does not fall below the
+    equal-mass run's, the load ratio within 1.5x of its measured distance from 1."""
+    rigid, equal = _runup(buchner_ds_rigid_guard), _runup(buchner_ds)
+    ts = buchner_ds_rigid_guard.timeseries
+    row = ts.iloc[int(np.argmin(np.abs(ts["t"] - rigid["t_arrival"])))]
+    released = ts["potential_energy"].iloc[0] - row["potential_energy"]
+    assert -row["energy_collision"] / released <= 0.01
+    assert rigid["energy_loss"] >= equal["energy_loss"]
+    assert abs(rigid["ratio_load"] - 1.0) <= MARGIN * 0.027

@@ -473,3 +473,33 @@ def test_fixed_flume_walls_and_sponge_rods_never_pull_while_the_piston_keeps_its
     assert set(low) == set(parts)
     assert low["sponge rods"] >= 0.0 and low["end wall"] >= 0.0
     assert low["piston"] < -0.5 * 1000 * 9.81 * 0.03   # tension kept: below -rho g dp / 2
+
+
+@pytest.mark.parametrize("model, b, normal_after", [("equal_mass", 1.0, 0.0), ("equal_mass", 0.2, 0.4),
+                                                     ("rigid", 1.0, -1.0), ("rigid", 0.5, -0.5)])
+def test_wall_collision_keeps_the_normal_velocity_the_impulse_law_gives(model, b, normal_after):
+    """One fluid particle moving at 1 m/s straight onto a fixed wall particle 0.5 dp away (g = 0,
+    density rho0 and no artificial viscosity: no pair force in the first step): after one step the
+    collision model leaves the normal velocity at (1 - (1 + b)/2) v_n for eq 35 between equal
+    masses (b = 1 stops it) and at -b v_n against a rigid wall (b = 1 reflects it)."""
+    from pcbench import _core
+    from pcbench.cases.base import Geometry
+    from pcbench.methods import sph
+    from pcbench.runner import resolve
+
+    _, _, v = resolve("dambreak", "sph", g=0.0, dp=0.01, c0=20.0, alpha=0.0, collision_a=0.97,
+                      collision_b=b, collision_wall=model)
+    x = np.array([0.0, 0.0]); y = np.array([0.005, 0.0])        # fluid above the wall particle
+    wall = _core.WallGroup(); wall.name = "floor"
+    geom = Geometry(x=x, y=y, kind=np.array([0, 1], np.uint8), group=np.array([-1, 0], np.int32),
+                    wall_groups=[wall], domain=(-0.1, 0.1, -0.1, 0.1), surface_y=y.copy())
+    solver = sph.build_solver(v, geom)
+    vx0, vy0 = 0.0, -1.0                                         # towards the wall
+    solver.set_particles(x, y, np.array([vx0, 0.0]), np.array([vy0, 0.0]), np.full(2, 1000.0),
+                         np.full(2, 0.1), geom.kind, geom.group)
+    assert solver.advance(1e9, 1).status.ok
+    s = solver.state()
+    i = int(np.flatnonzero(s["kind"] == 0)[0])
+    print(f"{model} b {b}: normal velocity after / before {s['vy'][i] / vy0:.9f}")
+    assert s["vy"][i] / vy0 == pytest.approx(normal_after, abs=1e-9)
+    assert s["vx"][i] == 0.0

@@ -115,6 +115,7 @@ void register_core(py::module_& m) {
       .def_readwrite("name", &WallGroup::name).def_readwrite("motion", &WallGroup::motion)
       .def_readwrite("collision_a", &WallGroup::collision_a)
       .def_readwrite("collision_b", &WallGroup::collision_b)
+      .def_readwrite("collision_rigid", &WallGroup::collision_rigid)
       .def_readwrite("tension", &WallGroup::tension);
 
   py::class_<StepStatus>(m, "StepStatus")

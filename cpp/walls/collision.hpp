@@ -2,6 +2,8 @@
 // a*dp to a neighbour j while approaching it, the normal relative velocity is reversed with
 // restitution b, shared between the two equal-mass particles:
 //   v_i' = v_i - (1 + b)/2 ((v_i - v_j) . e_ij) e_ij,  e_ij = (x_j - x_i)/|x_j - x_i|.
+// Against a wall group with collision_rigid the wall is a body of infinite mass (the impulse law
+// of a rigid-body collision with restitution b): v_i' = v_i - (1 + b) ((v_i - v_w) . e_iw) e_iw.
 // Wall neighbours take (a, b) of their wall group; fluid neighbours take (fluid_a, fluid_b)
 // (MPS uses fluid-fluid collisions, SPH passes fluid_a = 0). Velocity changes are gathered first
 // (Jacobi) so the result does not depend on thread order; positions move by dv * dt.
@@ -71,9 +73,13 @@ inline std::int64_t apply_collisions(ParticleStore& s, const CellList& cells,
     double dvx = 0, dvy = 0;
     cells.for_each_candidate(xi, yi, [&](std::size_t j) {
       if (j == i) return;
-      double a, b;
+      double a, b, share = 0.5;  // share of (1 + b) v_n that i takes: equal masses
       if (s.kind[j] == FLUID) { a = fluid_a; b = fluid_b; }
-      else { const WallGroup& g = groups[s.group[j]]; a = g.collision_a; b = g.collision_b; }
+      else {
+        const WallGroup& g = groups[s.group[j]];
+        a = g.collision_a; b = g.collision_b;
+        if (g.collision_rigid) share = 1.0;  // the wall as an infinite mass
+      }
       if (a <= 0.0) return;
       const double ex = s.x[j] - xi, ey = s.y[j] - yi, r2 = ex * ex + ey * ey;
       const double ra = a * dp;
@@ -81,7 +87,7 @@ inline std::int64_t apply_collisions(ParticleStore& s, const CellList& cells,
       const double r = std::sqrt(r2);
       const double vn = ((vxi - s.vx[j]) * ex + (vyi - s.vy[j]) * ey) / r;  // > 0: approaching
       if (vn <= 0.0) return;
-      const double k = 0.5 * (1.0 + b) * vn / r;  // eq 35
+      const double k = share * (1.0 + b) * vn / r;  // eq 35
       dvx -= k * ex; dvy -= k * ey;
       if (s.kind[j] != FLUID) {  // the wall takes the momentum the fluid particle gives up
         const std::size_t g2 = 2 * static_cast<std::size_t>(s.group[j]);

@@ -128,6 +128,11 @@ struct WallGroup {
   WallMotion motion;
   // collision model (thesis eq 35): activation range a*dp (0 = off for this group), restitution b
   double collision_a = 0.0, collision_b = 0.0;
+  // false: eq 35 as for two equal masses, the wall particle's half discarded (the thesis; the
+  // fluid particle keeps at most the normal velocity's reversal times (1 + b)/2 - 1 <= 0, so even
+  // b = 1 takes its normal kinetic energy); true: the wall as a body of infinite mass,
+  // v_i' = v_i - (1 + b) (v_iw . e) e, which reflects the normal velocity with restitution b
+  bool collision_rigid = false;
   // Adami wall (thesis eq 59): whether this group's particles keep a negative extrapolated
   // pressure where the method allows it (SPHParams::wall_tension); off for fixed walls whose dry
   // particles above the water line would otherwise pull the surface (a flume's bed, end wall, sponge)

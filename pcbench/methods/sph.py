@@ -84,6 +84,10 @@ PARAMS = ParamSet([
     Param("collision_a", 0.0, "dp", "collision model (eq 35) activation range a, in dp, for every "
           "wall group the case does not set itself; 0 = off (costs nothing)", low=0.0, high=2.0),
     Param("collision_b", 0.2, "-", "collision model (eq 35) restitution b", low=0.0, high=1.0),
+    Param("collision_wall", "equal_mass", "-", "collision model against walls: equal_mass = eq 35 as "
+          "the thesis writes it (the fluid particle takes half of (1 + b) v_n, so it keeps no rebound even "
+          "at b = 1); rigid = the wall as an infinite mass, v' = v - (1 + b) v_n (rigid-body impulse law: "
+          "b = 1 reflects the normal velocity, conserving energy)", kind=str, choices=("equal_mass", "rigid")),
 ])
 
 

@@ -8,7 +8,8 @@ from .. import _core
 def wall_groups_with_collision(values: dict, geom) -> list:
     """Copies of the case's wall groups with their collision model (eq 35) set: the case's
     per-group override (geom.extra["collision"][name] = (a, b), e.g. a stronger lid for sloshing)
-    or else the method parameters collision_a / collision_b. Groups the case names in
+    or else the method parameters collision_a / collision_b, and collision_wall (equal_mass: eq 35
+    as the thesis writes it; rigid: the wall as an infinite mass). Groups the case names in
     geom.extra["tensionless_groups"] never hold a negative Adami wall pressure. The case's
     geometry is not modified, so one geometry can feed several solvers (benchmark repeats, sweeps)."""
     overrides = geom.extra.get("collision", {})
@@ -18,6 +19,8 @@ def wall_groups_with_collision(values: dict, geom) -> list:
         c = _core.WallGroup()
         c.name, c.motion = g.name, g.motion
         c.collision_a, c.collision_b = float(a), float(b)
+        if hasattr(c, "collision_rigid"):  # an older core (bench --compare-core) has equal masses only
+            c.collision_rigid = values.get("collision_wall", "equal_mass") == "rigid"
         c.tension = g.name not in geom.extra.get("tensionless_groups", ())
         groups.append(c)
     return groups
