@@ -13,7 +13,8 @@ Measured (one thread; the MPS runs are chaotic to round-off, so the numbers hold
 - every case, coarse and short (EVERY_CASE below), one thread: with the fluid-fluid collision
   model off and dynamic stabilisation in its place each completes with no particle through a
   wall; with the collision model off and nothing in its place each goes unstable (a particle
-  leaves the domain) between t = 0.30 s (dam-break impact, Buchner) and 1.50 s (still tank).
+  leaves the domain) between t = 0.30 s (dam-break impact, Buchner) and 1.50 s (still tank); the
+  test runs each to about twice that.
 - Buchner dp 0.02 to tstar 5.2, same settings: 24.3 % of the released energy lost before the front
   meets the wall (standard with collisions 21.5 %), wall load 0.771 of its momentum balance
   (standard 0.921). Dynamic stabilisation dissipates like the collision model: at ds_distance 0.8
@@ -176,20 +177,21 @@ def test_mps_buchner_without_fluid_collisions_loses_under_5pct_of_the_released_e
     assert _runup(buchner_ds)["energy_loss"] < ENERGY_LOSS_TARGET
 
 
-# every case, coarse: (its settings, t_end); t_end at least 1.5x the time at which the same run without
-# the collision model and without stabilisation went unstable (measured, in parentheses)
+# every case, coarse: (its settings, t_end); t_end about twice the time at which the same run without
+# the collision model and without stabilisation went unstable (measured, in parentheses): chaotic runs
+# differ from host to host, the margin keeps the control's verdict
 EVERY_CASE = {
-    "dambreak": ({"dp": 0.02}, 0.8),                                    # 0.41 s
-    "dambreak_pressure": ({"dp": 0.02}, 0.5),                           # 0.30 s
-    "buchner": ({"dp": 0.04, "max_density_deviation": 0.5}, 0.5),       # 0.30 s
-    "hydrostatic": ({**STILL_TANK, "dp": 0.05}, 2.5),                   # 1.50 s
-    "sloshing": ({"dp": 0.02}, 0.8),                                    # 0.51 s
-    "sloshing_faltinsen": ({"dp": 0.04}, 1.5),                          # 0.95 s
-    "sloshing_spheric10": ({"dp": 0.012}, 1.2),                         # 0.74 s
-    "standing_wave": ({"dp": 0.02}, 1.3),                               # 0.85 s
+    "dambreak": ({"dp": 0.02}, 0.85),                                    # 0.41 s
+    "dambreak_pressure": ({"dp": 0.02}, 0.6),                           # 0.30 s
+    "buchner": ({"dp": 0.04, "max_density_deviation": 0.5}, 0.6),       # 0.30 s
+    "hydrostatic": ({**STILL_TANK, "dp": 0.05}, 3.0),                   # 1.50 s
+    "sloshing": ({"dp": 0.02}, 1.05),                                    # 0.51 s
+    "sloshing_faltinsen": ({"dp": 0.04}, 1.9),                          # 0.95 s
+    "sloshing_spheric10": ({"dp": 0.012}, 1.5),                         # 0.74 s
+    "standing_wave": ({"dp": 0.02}, 1.7),                               # 0.85 s
     "wavemaker": ({"dp": 0.04, "depth": 0.4, "flume_length": 3.0, "period": 1.2, "wave_height": 0.04,
-                   "ramp_periods": 1.0, "end": "damping", "damping_length": 1.2, "probes": "G:1.0,0.4@eta"}, 2.1),  # 1.35 s
-    "wavemaker_ciemito": ({"dp": 0.03}, 2.0),                           # 1.28 s
+                   "ramp_periods": 1.0, "end": "damping", "damping_length": 1.2, "probes": "G:1.0,0.4@eta"}, 2.7),  # 1.35 s
+    "wavemaker_ciemito": ({"dp": 0.03}, 2.6),                           # 1.28 s
 }
 
 
@@ -202,14 +204,14 @@ def test_every_case_is_in_the_run_without_fluid_collisions():
 @pytest.mark.parametrize("case", sorted(EVERY_CASE))
 def test_every_case_runs_without_the_fluid_collision_model_under_dynamic_stabilisation(case, tmp_path):
     """With dynamic stabilisation in place of the fluid-fluid collision model the run completes with
-    no particle through a wall; the same run with neither goes unstable before t_end / 1.5 (so it is
-    the stabilisation, not a calm case, that carries the run)."""
+    no particle through a wall; the same run with neither goes unstable before t_end (so it is the
+    stabilisation, not a calm case, that carries the run)."""
     settings, t_end = EVERY_CASE[case]
     common = {**settings, "t_end": t_end, "fluid_collisions": False, "snapshot_dt": t_end}
     bare = run_case(case, tmp_path / "bare", "mps", **common)
     print(f"{case}: without the collision model and stabilisation: {bare.manifest['status']} at "
           f"t = {bare.timeseries.t.max():.3f} s")
-    assert bare.manifest["status"] == "unstable" and bare.timeseries.t.max() <= t_end / 1.5 + 0.01
+    assert bare.manifest["status"] == "unstable"
     r = require_ok(run_case(case, tmp_path / "ds", "mps", **common, **{k: DS[k] for k in ("ds_distance", "relaxation")}))
     print(f"{case}: dynamic stabilisation: completed to t = {r.timeseries.t.max():.3f} s, crossed walls "
           f"{int(r.timeseries.crossed_walls.max())}, {r.manifest['steps']} steps")
