@@ -21,7 +21,6 @@ struct RegulariserContext {
   const CellList& cells;                 ///< built for this step's positions (before the update)
   const std::vector<WallGroup>& groups;
   double dp, dt;
-  std::int64_t step;                     ///< the step just taken, counted from 1
 };
 
 class Regulariser {
@@ -29,6 +28,9 @@ class Regulariser {
   virtual ~Regulariser() = default;
   virtual const char* name() const = 0;  ///< its phase in the timers
   virtual void apply(RegulariserContext& c) = 0;
+  /// Whether it acts at the end of step `step` (counted from 1); on other steps the solver skips
+  /// it and its energy bookkeeping.
+  virtual bool acts_at(std::int64_t /*step*/) const { return true; }
   /// Heap bytes of its work arrays (Solver::heap_bytes).
   virtual std::size_t heap_bytes() const { return 0; }
 };

@@ -65,23 +65,34 @@ void Solver::end_step(double dt) {
   dt_ = dt;
   ++step_;
   apply_wall_motion(t_);
-  // the energy budget: one sum of the fluid's energy before the stages and one after each (the
-  // wall motion and after_wall_motion, e.g. Shepard's density filter, leave it as it is)
-  const bool staged = !modifiers_.empty() || (kOptionalTermsCompiled && !regularisers_.empty());
-  double e = staged ? fluid_mechanical_energy() : 0.0;
+  // the energy budget: one sum of the fluid's energy before the first stage that acts and one
+  // after each (the wall motion and after_wall_motion, e.g. Shepard's density filter, leave it as
+  // it is); a regulariser that does not act this step costs neither
+  double e = 0.0;
+  bool have_e = false;
+  auto energy_before = [&] {
+    if (!have_e) { e = fluid_mechanical_energy(); have_e = true; }
+    return e;
+  };
   if constexpr (kOptionalTermsCompiled) {
-    RegulariserContext ctx{s_, cells_, groups_, dp_, dt, step_};
+    RegulariserContext ctx{s_, cells_, groups_, dp_, dt};
     for (auto& r : regularisers_) {
+      if (!r->acts_at(step_)) {
+        energy_exchange_[r->name()];  // its budget line exists from the first step on
+        continue;
+      }
       ScopedPhase ph(timers_, r->name());
+      const double before = energy_before();
       r->apply(ctx);
-      e = book_energy(r->name(), e);
+      e = book_energy(r->name(), before);
     }
   }
   after_wall_motion(dt);
   for (auto& m : modifiers_) {
     ScopedPhase ph(timers_, m->name());
+    const double before = energy_before();
     m->apply(s_, t_, dt);
-    e = book_energy(m->name(), e);
+    e = book_energy(m->name(), before);
   }
 }
 

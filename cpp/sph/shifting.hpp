@@ -34,8 +34,8 @@ class ParticleShifting final : public Regulariser {
            surface_.capacity() + near_.capacity();
   }
 
+  bool acts_at(std::int64_t step) const override { return step % every_ == 0; }
   void apply(RegulariserContext& c) override {
-    if (c.step % every_ != 0) return;
     ParticleStore& s = c.s;
     const std::size_t n = s.size();
     gx_.assign(n, 0.0); gy_.assign(n, 0.0); sx_.assign(n, 0.0); sy_.assign(n, 0.0);
