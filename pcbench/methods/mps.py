@@ -14,7 +14,7 @@ import numpy as np
 
 from .. import _core
 from ..params import Param, ParameterError, ParamSet, fill_core_params
-from .walls import attach_case
+from .walls import COLLISION_WALL, attach_case
 
 PARAMS = ParamSet([
     Param("nu", 1e-6, "m^2/s", "kinematic viscosity (eq 27; water 1e-6)", low=0.0, high=10.0, cpp=True),
@@ -87,10 +87,7 @@ PARAMS = ParamSet([
           "fluid-fluid, and walls whose group sets none; 0 = off", low=0.0, high=1.5, cpp=True),
     Param("collision_b", 0.2, "-", "collision restitution b (eq 35; Lee et al.: 0.2)", low=0.0,
           high=1.0, cpp=True),
-    Param("collision_wall", "equal_mass", "-", "collision model against walls: equal_mass = eq 35 as "
-          "the thesis writes it (the fluid particle takes half of (1 + b) v_n, so it keeps no rebound even "
-          "at b = 1); rigid = the wall as an infinite mass, v' = v - (1 + b) v_n (rigid-body impulse law: "
-          "b = 1 reflects the normal velocity, conserving energy)", kind=str, choices=("equal_mass", "rigid")),
+    COLLISION_WALL,
     Param("wall", "mps", "-", "wall treatment: wall particles in the PPE, dummy layers behind them (dummy_pressure)",
           kind=str, choices=("mps",)),
 ])

@@ -7,7 +7,7 @@ import numpy as np
 
 from .. import _core
 from ..params import Param, ParameterError, ParamSet, fill_core_params
-from .walls import attach_case
+from .walls import COLLISION_WALL, attach_case
 
 # Presets of pair terms (what `scheme=NAME` sets where the run does not): low_dissipation =
 # Fourtakas density diffusion, laminar viscosity of water in place of the artificial one, particle
@@ -84,10 +84,7 @@ PARAMS = ParamSet([
     Param("collision_a", 0.0, "dp", "collision model (eq 35) activation range a, in dp, for every "
           "wall group the case does not set itself; 0 = off (costs nothing)", low=0.0, high=2.0),
     Param("collision_b", 0.2, "-", "collision model (eq 35) restitution b", low=0.0, high=1.0),
-    Param("collision_wall", "equal_mass", "-", "collision model against walls: equal_mass = eq 35 as "
-          "the thesis writes it (the fluid particle takes half of (1 + b) v_n, so it keeps no rebound even "
-          "at b = 1); rigid = the wall as an infinite mass, v' = v - (1 + b) v_n (rigid-body impulse law: "
-          "b = 1 reflects the normal velocity, conserving energy)", kind=str, choices=("equal_mass", "rigid")),
+    COLLISION_WALL,
 ])
 
 

@@ -3,6 +3,14 @@ collision settings), step modifiers (zones), and the particles."""
 from __future__ import annotations
 
 from .. import _core
+from ..params import Param
+
+# The collision model's law against walls, a parameter of both methods.
+COLLISION_WALL = Param(
+    "collision_wall", "equal_mass", "-", "collision model against walls: equal_mass = eq 35 as the thesis "
+    "writes it (the fluid particle takes half of (1 + b) v_n, so it keeps no rebound even at b = 1); rigid = "
+    "the wall as an infinite mass, v' = v - (1 + b) v_n (rigid-body impulse law: b = 1 reflects the normal "
+    "velocity, conserving energy)", kind=str, choices=("equal_mass", "rigid"))
 
 
 def wall_groups_with_collision(values: dict, geom) -> list:
@@ -19,8 +27,12 @@ def wall_groups_with_collision(values: dict, geom) -> list:
         c = _core.WallGroup()
         c.name, c.motion = g.name, g.motion
         c.collision_a, c.collision_b = float(a), float(b)
-        if hasattr(c, "collision_rigid"):  # an older core (bench --compare-core) has equal masses only
-            c.collision_rigid = values.get("collision_wall", "equal_mass") == "rigid"
+        rigid = values.get("collision_wall", COLLISION_WALL.default) == "rigid"
+        if hasattr(c, "collision_rigid"):
+            c.collision_rigid = rigid
+        elif rigid:  # an older core (bench --compare-core) knows equal masses only
+            raise AttributeError("this build of pcbench._core predates collision_wall; allowed here: "
+                                 "collision_wall='equal_mass'")
         c.tension = g.name not in geom.extra.get("tensionless_groups", ())
         groups.append(c)
     return groups
