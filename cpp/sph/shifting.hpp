@@ -6,10 +6,11 @@
 //   D = A h |v_i| dt,
 // so a fluid at rest is never shifted. With `every` = N > 1 the shift is applied on every N-th
 // step only, with D = A h |v_i| N dt: the same displacement per unit time at 1/N of the cost
-// (the distribution drifts for N - 1 steps between two corrections). Free surface (Lind et al. 2012 sec. 3.3): a particle is
-// on the surface where div r = -sum_j V_j r_ij . grad_i W_ij < 1.5 (2 in the bulk; Lee et al.
-// 2008), and on the surface or next to it (a surface particle within 2h) only the component of
-// dr tangential to the surface is kept, n = -grad C / |grad C|. |dr| is capped at 0.1 dp.
+// (the distribution drifts for N - 1 steps between two corrections).
+// Free surface (Lind et al. 2012 sec. 3.3): a particle is on the surface where
+// div r = -sum_j V_j r_ij . grad_i W_ij < 1.5 (2 in the bulk; Lee et al. 2008), and on the surface
+// or next to it (a surface particle within 2h) only the component of dr tangential to the surface
+// is kept, n = -grad C / |grad C|. |dr| is capped at 0.1 dp.
 // The fluid variables are not re-interpolated to the shifted position (as in DualSPHysics): the
 // shift is a fraction of dp per step where the flow is fast, zero where it is still.
 #pragma once

@@ -12,8 +12,9 @@ from .walls import COLLISION_WALL, attach_case
 # Presets of pair terms (what `scheme=NAME` sets where the run does not): low_dissipation =
 # Fourtakas density diffusion, laminar viscosity of water in place of the artificial one, particle
 # shifting on every 4th step (at a quarter of its cost: on the standing wave it dissipates less
-# than shifting every step, on the dam-break front it reads the same); riemann = the Riemann pair pressure (its own continuity flux, no delta term) with the
-# laminar viscosity of water and particle shifting, on the predictor-corrector integrator.
+# than shifting every step, on the dam-break front it reads the same); riemann = the Riemann pair
+# pressure (its own continuity flux, no delta term) with the laminar viscosity of water and particle
+# shifting, on the predictor-corrector integrator.
 SCHEMES = {
     "thesis": {},
     "low_dissipation": {"alpha": 0.0, "nu": 1.0e-6, "delta": 0.1, "diffusion": "fourtakas", "shifting": 2.0,
