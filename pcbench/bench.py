@@ -213,7 +213,8 @@ ACCURACY_DPS = {"dambreak": (0.0075, 0.005, 0.00375)}   # the default --dp of --
 def accuracy_grid(case: str, methods, dps=None, grid=None, extra=None) -> list[dict]:
     """The points of a runtime-against-error grid: for every method and dp the case's own setting
     (`baseline`: no axis set, the reproduction's parameters) and every combination of the `grid`
-    axes ({name: [values]}) that apply to the method (c0_factor: SPH only). Each point's run
+    axes ({name: [values]}) that apply to the method (c0_factor: SPH only); a combination that
+    resolves to the case's own setting (scheme=thesis) is not run twice. Each point's run
     parameters are the case's accuracy_defaults under the user's `extra` and its own values, all
     checked by `resolve` before anything runs."""
     import itertools
@@ -248,11 +249,16 @@ def accuracy_grid(case: str, methods, dps=None, grid=None, extra=None) -> list[d
         axes = {k: v for k, v in grid.items() if accepts(method, k)}
         for dp in dps:
             combos = list(itertools.product(*axes.values())) if axes else []
+            baseline_values = None
             # the case's own setting first (no axis set: the reproduction's, e.g. the thesis' c0)
             for combo in [None] + combos:
                 own = dict(zip(axes, combo)) if combo is not None else {}
                 params = {**c.accuracy_defaults, **(extra or {}), "dp": float(dp), **own}
-                resolve(case, method, **params)  # a bad value is a ParameterError now, not mid-grid
+                values = resolve(case, method, **params)[2]  # a bad value is a ParameterError now, not mid-grid
+                if combo is None:
+                    baseline_values = values
+                elif values == baseline_values:
+                    continue   # e.g. scheme=thesis: the case's own setting again, run once
                 points.append({"method": method, "params": params, "axes": own, "baseline": combo is None})
     return points
 

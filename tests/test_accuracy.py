@@ -80,9 +80,17 @@ def test_accuracy_grid_spans_methods_dp_and_axes_only_where_a_method_has_the_par
     with pytest.raises(ParameterError, match="c0_factor"):
         accuracy_grid("dambreak", ["sph"], dps=[0.02], grid={"c0_factor": ["-1"]})
     # an axis whose values one method does not take (MPS has one wall treatment) is that method's no axis
+    # (wall=dbc is the still tank's own setting, so it is not run a second time)
     pts = accuracy_grid("hydrostatic", ["sph", "mps"], dps=[0.05], grid={"wall": ["dbc", "adami"]})
-    assert sorted(p["params"].get("wall", "-") for p in pts if p["method"] == "sph") == ["-", "adami", "dbc"]
+    assert sorted(p["params"].get("wall", "-") for p in pts if p["method"] == "sph") == ["-", "adami"]
     assert [p["params"].get("wall", "-") for p in pts if p["method"] == "mps"] == ["-"]
+    # a combination equal to the case's own setting once resolved is that setting, run once
+    pts = accuracy_grid("dambreak", ["sph"], dps=[0.02], grid={"scheme": ["thesis", "low_dissipation"],
+                                                                "c0_factor": ["10"]})
+    assert [(p["params"].get("scheme", "-"), p["baseline"]) for p in pts] == [
+        ("-", True), ("thesis", False), ("low_dissipation", False)]   # thesis at c0_factor 10 is new
+    pts = accuracy_grid("dambreak", ["sph"], dps=[0.02], grid={"scheme": ["thesis", "low_dissipation"]})
+    assert [(p["params"].get("scheme", "-"), p["baseline"]) for p in pts] == [("-", True), ("low_dissipation", False)]
     with pytest.raises(ParameterError, match="no method"):
         accuracy_grid("dambreak", ["sph"], dps=[0.02], grid={"no_such": ["1"]})
 

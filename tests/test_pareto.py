@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from pcbench.analysis.pareto import cheapest_within, pareto_front
+from pcbench.analysis.pareto import cheapest_reaching, cheapest_within, pareto_front
 
 
 def test_front_keeps_only_points_no_other_point_beats_on_both_cost_and_error():
@@ -50,3 +50,23 @@ def test_bad_input_is_a_clear_error():
         cheapest_within([1.0], [math.nan])
     with pytest.raises(ValueError, match="rel must be >= 0"):
         cheapest_within([1.0], [0.1], rel=-0.1)
+
+
+def test_cheapest_reaching_a_target_error_picks_the_cheapest_point_at_or_below_it():
+    cost = [100.0, 30.0, 10.0, 5.0, 1.0]
+    error = [0.080, 0.100, 0.090, 0.30, math.nan]
+    # target 0.1 (say the case setting's error): 10 s at 0.09 is the cheapest that reaches it
+    assert cheapest_reaching(cost, error, 0.100) == 2
+    assert cheapest_reaching(cost, error, 0.085) == 0
+    assert cheapest_reaching(cost, error, 0.050) is None
+    assert cheapest_reaching(cost, error, 0.300) == 3
+
+
+def test_a_negative_error_is_refused_not_ranked_best():
+    # a signed quantity (a growing wave's negative viscosity) passed as an error would otherwise win
+    with pytest.raises(ValueError, match="magnitude"):
+        pareto_front([1.0, 2.0], [-5.0, 0.1])
+    with pytest.raises(ValueError, match="magnitude"):
+        cheapest_within([1.0, 2.0], [-5.0, 0.1])
+    with pytest.raises(ValueError, match="target"):
+        cheapest_reaching([1.0], [0.1], target=-0.1)

@@ -42,7 +42,8 @@ def test_runtime_against_error_measures_each_run_against_the_most_resolved_one(t
 def test_runtime_error_report_draws_one_line_per_method_and_scheme(tmp_path):
     """A grid over scheme=thesis,low_dissipation (still tank, dp 0.05, 0.3 s): the report's table
     has a row for SPH (thesis terms) and one for SPH low_dissipation, each from its own runs, and
-    the speed-up of both against the case's own setting (the thesis scheme's baseline point)."""
+    the speed-up of both against the case's own setting (the thesis scheme's baseline point), and
+    the cheapest point at or below that setting's error."""
     from pcbench.bench import run_accuracy
     from pcbench.report.runtime_error import runtime_error
 
@@ -55,3 +56,5 @@ def test_runtime_error_report_draws_one_line_per_method_and_scheme(tmp_path):
     rows = {row[1]: row for row in sec.tables[0].rows}
     assert set(rows) == {"SPH", "SPH low_dissipation"}, rows
     assert all(row[7] != "" for row in rows.values())
+    # the case setting reaches its own error, so its line names a point there, no slower than it
+    assert rows["SPH"][8] != "none" and float(rows["SPH"][9]) >= 1.0

@@ -58,7 +58,7 @@ class StandingWave(Case):
     - ``dp`` = 0.01 m (20 per depth), ``t_end`` = 8.25 s (8 periods);
     - ``c0`` = 15 m/s (about 10 sqrt(g h)), Adami walls (free-slip: no wall viscosity).
 
-    Timeseries column of its own: ``eta_left`` (m). Accuracy metric: ``viscosity_over_water``.
+    Timeseries column of its own: ``eta_left`` (m). Accuracy metric: ``viscosity_magnitude_over_water``.
     """
 
     name = "standing_wave"
@@ -75,7 +75,7 @@ class StandingWave(Case):
     defaults = {"output_dt": 0.005, "snapshot_dt": 0.5}
     method_defaults = {"sph": {"c0": 15.0, "wall": "adami"}}
     accuracy_defaults = {"t_end": 8.25}
-    primary_metric = "viscosity_over_water"
+    primary_metric = "viscosity_magnitude_over_water"
 
     def validate(self, v: dict) -> None:
         """Check the resolution of the depth and the smallness of the amplitude.
@@ -214,6 +214,7 @@ class StandingWave(Case):
         nu_eff, period = kinetic_energy_decay(t, ke, n["k"], n["period"])
         nu_set = float(v.get("nu", 0.0))   # the physical viscosity the run was given (SPH laminar, MPS eq 27)
         return {"viscosity_over_water": nu_eff / WATER_NU,
+                "viscosity_magnitude_over_water": abs(nu_eff) / WATER_NU,
                 "excess_viscosity": (nu_eff - nu_set) / WATER_NU,
                 "period_error": abs(period / n["period"] - 1.0)}
 

@@ -3,7 +3,7 @@
 error against wall seconds, one line per method through its Pareto front, every point labelled by
 its dp and c0, the case's own setting starred; and a table per method of the cheapest point within
 5 % (relative) of the method's best error, its wall time and its speed-up against the case's own
-setting. Every number is recomputed from the run folders (Case.error_metrics on each run)."""
+setting, and the cheapest point at or below the case setting's error with its speed-up. Every number is recomputed from the run folders (Case.error_metrics on each run)."""
 from __future__ import annotations
 
 import json
@@ -16,7 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import LogLocator, NullFormatter  # noqa: E402
 
-from ..analysis.pareto import cheapest_within, pareto_front  # noqa: E402
+from ..analysis.pareto import cheapest_reaching, cheapest_within, pareto_front  # noqa: E402
 from ..cases import get_case  # noqa: E402
 from ..runner import load, resolve  # noqa: E402
 from .model import Figure, Section, Table  # noqa: E402
@@ -80,7 +80,9 @@ def runtime_error(results: Path, report: Path) -> Section | None:
                   "cheaper and more accurate); a star marks the case's own setting (the reproduction's "
                   f"parameters, e.g. the thesis' c0). The table names per method the cheapest point within "
                   f"{100 * CHEAPEST_REL:.0f} % (relative) of the method's best error and its speed-up "
-                  "against the case's own setting at the case's dp (or the grid's finest).")
+                  "against the case's own setting at the case's dp (or the grid's finest), and the "
+                  "cheapest point whose error is at or below that setting's, with its speed-up: what "
+                  "it costs to be as right as the reproduction's parameters.")
     summary = []
     for folder in folders:
         pts = grid_points(folder)
@@ -116,11 +118,18 @@ def runtime_error(results: Path, report: Path) -> Section | None:
                            color=colour, edgecolor="k", zorder=5, label=f"{method.upper()} case setting")
             k = cheapest_within(cost, err, rel=CHEAPEST_REL)
             speed = (thesis["wall_seconds"] / cost[k]) if thesis is not None and cost[k] > 0 else math.nan
+            # what it costs this line to be as right as the case's own setting
+            target = thesis["metrics"].get(metric, math.nan) if thesis is not None else math.nan
+            j = cheapest_reaching(cost, err, target) if math.isfinite(target) else None
+            reach = "" if thesis is None else ("none" if j is None else
+                                               f"{mine[j]['label']} ({cost[j]:.2f} s, {100 * err[j]:.2f} %)")
+            speed_reach = (thesis["wall_seconds"] / cost[j]) if j is not None and cost[j] > 0 else math.nan
             summary.append([folder.name, name, len(front), mine[k]["label"], f"{cost[k]:.2f}",
                             f"{100 * err[k]:.2f}",
                             "" if thesis is None else f"{thesis['label']} ({thesis['wall_seconds']:.2f} s, "
-                                                      f"{100 * thesis['metrics'].get(metric, math.nan):.2f} %)",
-                            "" if not math.isfinite(speed) else f"{speed:.2f}"])
+                                                      f"{100 * target:.2f} %)",
+                            "" if not math.isfinite(speed) else f"{speed:.2f}",
+                            reach, "" if not math.isfinite(speed_reach) else f"{speed_reach:.2f}"])
             sec.runs.extend(run_summary(p["run"]) for p in mine)
         for p in pts:
             if p["status"] != "completed":
@@ -145,5 +154,6 @@ def runtime_error(results: Path, report: Path) -> Section | None:
         return None
     sec.tables.append(Table(f"Cheapest point within {100 * CHEAPEST_REL:.0f} % of each method's best error",
                             ["grid", "method", "front points", "cheapest within 5 %", "wall s", "error %",
-                             "case setting", "speed-up"], summary))
+                             "case setting", "speed-up", "cheapest at or below the case setting's error",
+                             "its speed-up"], summary))
     return sec

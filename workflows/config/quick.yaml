@@ -57,13 +57,24 @@ studies:
       dp: [0.015, 0.0075]
       methods: [sph, mps]
   runtime_error:
-    # the cheapest grids: coarse, short, one thread a run (about 1 min in all)
+    # the cheapest grid of every study: coarse, short, one thread a run (about 3 min of runs in all);
+    # the points show the section works, not the front (the full configuration's grids do)
     set: {vtk: false}
     grids:
       dambreak: {case: dambreak, methods: [sph, mps], dp: [0.03, 0.015, 0.0075], grid: {c0_factor: [5, 10, 20]}}
       hydrostatic: {case: hydrostatic, methods: [sph, mps], dp: [0.05, 0.025],
                     set: {tank_length: 0.5, depth: 0.25, tank_height: 0.3, t_end: 0.5},
                     grid: {c0_factor: [10, 20]}}
+      buchner: {case: buchner, methods: [sph, mps], dp: [0.04], grid: {c0_factor: [20]}}
+      sloshing: {case: sloshing, methods: [sph, mps], dp: [0.02], grid: {c0_factor: [20]}}
+      faltinsen: {case: sloshing_faltinsen, methods: [sph, mps], dp: [0.04], set: {t_end: 6.0}}
+      spheric10: {case: sloshing_spheric10, methods: [sph, mps], dp: [0.024], grid: {c0_factor: [20]}}
+      standing_wave: {case: standing_wave, methods: [sph, mps], dp: [0.04, 0.02],
+                      grid: {scheme: [thesis, low_dissipation]}}
+      flume: {case: wavemaker, methods: [sph], dp: [0.04],
+              set: {depth: 0.4, flume_length: 3.0, period: 1.2, wave_height: 0.04, ramp_periods: 1,
+                    end: damping, damping_length: 1.2, t_end: 7.5, c0_factor: 20, probes: "G1:1.0,0.4@eta"},
+              grid: {scheme: [thesis, low_dissipation]}}
   stability:
     # stress maps (pcbench stress): tiny dp and t_end, one thread a point; about 20 s in all
     set: {vtk: false}
