@@ -306,11 +306,15 @@ def run_accuracy(case: str = "dambreak", dps=None, methods=("sph",), grid=None, 
         mine = [r for r in rows if r["method"] == method and r["status"] == "completed"]
         cost = [r["wall_seconds"] for r in mine]
         error = [float(r.get(c.primary_metric, float("nan"))) for r in mine]
-        front = pareto_front(cost, error)
+        try:
+            front = pareto_front(cost, error)
+            k = cheapest_within(cost, error, rel=0.05) if front else None
+        except ValueError as e:   # the rows are written all the same: hours of runs are not lost
+            echo(f"{method}: no Pareto front: {e}")
+            continue
         if not front:
             echo(f"{method}: no completed point with a finite {c.primary_metric}")
             continue
-        k = cheapest_within(cost, error, rel=0.05)
         echo(f"{method} Pareto front ({c.primary_metric} against wall seconds): " +
              ", ".join(f"{mine[i]['label']} {cost[i]:.2f} s {100 * error[i]:.2f}%" for i in front))
         echo(f"{method} cheapest within 5 % of its best {c.primary_metric}: {mine[k]['label']} "
