@@ -301,7 +301,7 @@ def run_accuracy(case: str = "dambreak", dps=None, methods=("sph",), grid=None, 
         rows.append(row)
         err = row.get(c.primary_metric, float("nan"))
         echo(f"{label:40} fluid={row['fluid_particles']:7d} steps={row['steps']:7d} wall={row['wall_seconds']:8.2f} s "
-             f"{c.primary_metric} {100 * err:.2f}% {'' if r.ok else m['status'] + ': ' + row['message'][:80]}")
+             f"{c.primary_metric} {c.format_error(err)} {'' if r.ok else m['status'] + ': ' + row['message'][:80]}")
     for method in methods:
         mine = [r for r in rows if r["method"] == method and r["status"] == "completed"]
         cost = [r["wall_seconds"] for r in mine]
@@ -316,9 +316,9 @@ def run_accuracy(case: str = "dambreak", dps=None, methods=("sph",), grid=None, 
             echo(f"{method}: no completed point with a finite {c.primary_metric}")
             continue
         echo(f"{method} Pareto front ({c.primary_metric} against wall seconds): " +
-             ", ".join(f"{mine[i]['label']} {cost[i]:.2f} s {100 * error[i]:.2f}%" for i in front))
+             ", ".join(f"{mine[i]['label']} {cost[i]:.2f} s {c.format_error(error[i])}" for i in front))
         echo(f"{method} cheapest within 5 % of its best {c.primary_metric}: {mine[k]['label']} "
-             f"({cost[k]:.2f} s, {100 * error[k]:.2f}%)")
+             f"({cost[k]:.2f} s, {c.format_error(error[k])})")
         for i in front:
             mine[i]["pareto"] = True
         mine[k]["cheapest_within_5pct"] = True

@@ -116,6 +116,17 @@ def test_quick_workflow_report_names_every_study_and_its_threshold_verdicts_foll
 
 
 @pytest.mark.acceptance
+def test_quick_workflow_runtime_error_section_has_a_figure_and_a_table_row_for_every_grid(quick_report):
+    grids = yaml.safe_load(QUICK.read_text())["studies"]["runtime_error"]["grids"]
+    assert len(grids) >= 8, "a runtime_error grid per study: dam break, still tank, Buchner, three sloshing, standing wave, flume"
+    html = (quick_report / "results-quick" / "report" / "index.html").read_text()
+    section = html.split('<section id="runtime_error">', 1)[1].split("</section>", 1)[0]
+    for name in grids:
+        assert f'src="runtime_error_{name}.png"' in section, name
+        assert re.search(rf"<tr>\s*<td>{name}</td>", section), f"no summary row for grid {name}"
+
+
+@pytest.mark.acceptance
 def test_quick_workflow_second_run_has_nothing_to_do(quick_report):
     r = snakemake("-n", "--cores", "2", "--configfile", str(QUICK), cwd=quick_report)
     assert r.returncode == 0

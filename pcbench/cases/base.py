@@ -228,6 +228,16 @@ class Case:
     #: The key of :meth:`error_metrics` that the runtime-against-error Pareto front is drawn
     #: for; empty for a case without one.
     primary_metric: str = ""
+    #: How the primary metric is printed: value x scale, then the unit (a fraction in %; a
+    #: ratio such as the standing wave's viscosity over water's as it is).
+    primary_metric_scale: float = 100.0
+    primary_metric_unit: str = "%"
+
+    def format_error(self, value: float) -> str:
+        """The primary metric's value as the report and ``bench --accuracy`` print it, e.g.
+        ``2.25 %``, or ``9.14e+03 x water`` for the standing wave."""
+        x = self.primary_metric_scale * float(value)
+        return f"{x:.2f} {self.primary_metric_unit}" if abs(x) < 1e4 else f"{x:.3g} {self.primary_metric_unit}"
 
     def characteristic_velocity(self, v: dict) -> float:
         """The flow's velocity scale U.

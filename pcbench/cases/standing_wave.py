@@ -76,6 +76,8 @@ class StandingWave(Case):
     method_defaults = {"sph": {"c0": 15.0, "wall": "adami"}}
     accuracy_defaults = {"t_end": 8.25}
     primary_metric = "viscosity_magnitude_over_water"
+    primary_metric_scale = 1.0        # a ratio to water's viscosity, not a fraction
+    primary_metric_unit = "x water"
 
     def validate(self, v: dict) -> None:
         """Check the resolution of the depth and the smallness of the amplitude.

@@ -102,19 +102,19 @@ def runtime_error(results: Path, report: Path) -> Section | None:
             if not ok:
                 continue
             mk = MARKERS.get(method, "^")
-            sc = ax.scatter([cost[i] for i in ok], [100 * err[i] for i in ok], marker=mk, alpha=0.6,
+            sc = ax.scatter([cost[i] for i in ok], [c.primary_metric_scale * err[i] for i in ok], marker=mk, alpha=0.6,
                             label=f"{name} points")
             colour = sc.get_facecolor()[0]
             front = pareto_front(cost, err)
-            ax.plot([cost[i] for i in front], [100 * err[i] for i in front], "-", color=colour,
+            ax.plot([cost[i] for i in front], [c.primary_metric_scale * err[i] for i in front], "-", color=colour,
                     label=f"{name} front")
             for i in ok:
-                ax.annotate(_point_label(mine[i]), (cost[i], 100 * err[i]), fontsize=6, alpha=0.8,
+                ax.annotate(_point_label(mine[i]), (cost[i], c.primary_metric_scale * err[i]), fontsize=6, alpha=0.8,
                             xytext=(3, 3), textcoords="offset points")
             thesis = _thesis_point(pts, case, method)   # the case's own setting: the speed-up's reference
             if (thesis is not None and thesis["scheme"] == scheme
                     and math.isfinite(thesis["metrics"].get(metric, math.nan))):
-                ax.scatter([thesis["wall_seconds"]], [100 * thesis["metrics"][metric]], marker="*", s=160,
+                ax.scatter([thesis["wall_seconds"]], [c.primary_metric_scale * thesis["metrics"][metric]], marker="*", s=160,
                            color=colour, edgecolor="k", zorder=5, label=f"{method.upper()} case setting")
             k = cheapest_within(cost, err, rel=CHEAPEST_REL)
             speed = (thesis["wall_seconds"] / cost[k]) if thesis is not None and cost[k] > 0 else math.nan
@@ -122,12 +122,12 @@ def runtime_error(results: Path, report: Path) -> Section | None:
             target = thesis["metrics"].get(metric, math.nan) if thesis is not None else math.nan
             j = cheapest_reaching(cost, err, target) if math.isfinite(target) else None
             reach = "" if thesis is None else ("none" if j is None else
-                                               f"{mine[j]['label']} ({cost[j]:.2f} s, {100 * err[j]:.2f} %)")
+                                               f"{mine[j]['label']} ({cost[j]:.2f} s, {c.format_error(err[j])})")
             speed_reach = (thesis["wall_seconds"] / cost[j]) if j is not None and cost[j] > 0 else math.nan
             summary.append([folder.name, name, len(front), mine[k]["label"], f"{cost[k]:.2f}",
-                            f"{100 * err[k]:.2f}",
+                            c.format_error(err[k]),
                             "" if thesis is None else f"{thesis['label']} ({thesis['wall_seconds']:.2f} s, "
-                                                      f"{100 * target:.2f} %)",
+                                                      f"{c.format_error(target)})",
                             "" if not math.isfinite(speed) else f"{speed:.2f}",
                             reach, "" if not math.isfinite(speed_reach) else f"{speed_reach:.2f}"])
             sec.runs.extend(run_summary(p["run"]) for p in mine)
@@ -140,7 +140,7 @@ def runtime_error(results: Path, report: Path) -> Section | None:
             axis.set_major_locator(LogLocator(base=10, numticks=8))
             axis.set_minor_formatter(NullFormatter())
         ax.set_xlabel("wall seconds of the step loop")
-        ax.set_ylabel(f"{metric} (%)")
+        ax.set_ylabel(f"{metric} ({c.primary_metric_unit})")
         ax.set_title(folder.name if folder.name == case else f"{folder.name} ({case})", fontsize=9)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
@@ -153,7 +153,7 @@ def runtime_error(results: Path, report: Path) -> Section | None:
     if not summary:
         return None
     sec.tables.append(Table(f"Cheapest point within {100 * CHEAPEST_REL:.0f} % of each method's best error",
-                            ["grid", "method", "front points", "cheapest within 5 %", "wall s", "error %",
+                            ["grid", "method", "front points", "cheapest within 5 %", "wall s", "error",
                              "case setting", "speed-up", "cheapest at or below the case setting's error",
                              "its speed-up"], summary))
     return sec

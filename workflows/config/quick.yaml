@@ -69,7 +69,7 @@ studies:
       sloshing: {case: sloshing, methods: [sph, mps], dp: [0.02], grid: {c0_factor: [20]}}
       faltinsen: {case: sloshing_faltinsen, methods: [sph, mps], dp: [0.04], set: {t_end: 6.0}}
       spheric10: {case: sloshing_spheric10, methods: [sph, mps], dp: [0.024], grid: {c0_factor: [20]}}
-      standing_wave: {case: standing_wave, methods: [sph, mps], dp: [0.04, 0.02],
+      standing_wave: {case: standing_wave, methods: [sph, mps], dp: [0.04],
                       grid: {scheme: [thesis, low_dissipation]}}
       flume: {case: wavemaker, methods: [sph], dp: [0.04],
               set: {depth: 0.4, flume_length: 3.0, period: 1.2, wave_height: 0.04, ramp_periods: 1,
