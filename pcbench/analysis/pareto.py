@@ -94,8 +94,7 @@ def cheapest_within(cost: Sequence[float], error: Sequence[float], rel: float = 
     valid = _valid(cost, error)
     if not valid:
         raise ValueError("no point with a finite cost and error")
-    limit = (1.0 + rel) * min(error[i] for i in valid)
-    return min((i for i in valid if error[i] <= limit), key=lambda i: (cost[i], error[i], i))
+    return cheapest_reaching(cost, error, (1.0 + rel) * min(error[i] for i in valid))
 
 
 def cheapest_reaching(cost: Sequence[float], error: Sequence[float], target: float) -> int | None:

@@ -3,7 +3,8 @@
 error against wall seconds, one line per method through its Pareto front, every point labelled by
 its dp and c0, the case's own setting starred; and a table per method of the cheapest point within
 5 % (relative) of the method's best error, its wall time and its speed-up against the case's own
-setting, and the cheapest point at or below the case setting's error with its speed-up. Every number is recomputed from the run folders (Case.error_metrics on each run)."""
+setting, and the cheapest point at or below the case setting's error with its speed-up. Every number
+is recomputed from the run folders (Case.error_metrics on each run)."""
 from __future__ import annotations
 
 import json
@@ -102,20 +103,21 @@ def runtime_error(results: Path, report: Path) -> Section | None:
             if not ok:
                 continue
             mk = MARKERS.get(method, "^")
-            sc = ax.scatter([cost[i] for i in ok], [c.primary_metric_scale * err[i] for i in ok], marker=mk, alpha=0.6,
+            shown = [c.primary_metric_scale * e for e in err]   # in the case's unit (% for a fraction)
+            sc = ax.scatter([cost[i] for i in ok], [shown[i] for i in ok], marker=mk, alpha=0.6,
                             label=f"{name} points")
             colour = sc.get_facecolor()[0]
             front = pareto_front(cost, err)
-            ax.plot([cost[i] for i in front], [c.primary_metric_scale * err[i] for i in front], "-", color=colour,
+            ax.plot([cost[i] for i in front], [shown[i] for i in front], "-", color=colour,
                     label=f"{name} front")
             for i in ok:
-                ax.annotate(_point_label(mine[i]), (cost[i], c.primary_metric_scale * err[i]), fontsize=6, alpha=0.8,
+                ax.annotate(_point_label(mine[i]), (cost[i], shown[i]), fontsize=6, alpha=0.8,
                             xytext=(3, 3), textcoords="offset points")
             thesis = _thesis_point(pts, case, method)   # the case's own setting: the speed-up's reference
             if (thesis is not None and thesis["scheme"] == scheme
                     and math.isfinite(thesis["metrics"].get(metric, math.nan))):
-                ax.scatter([thesis["wall_seconds"]], [c.primary_metric_scale * thesis["metrics"][metric]], marker="*", s=160,
-                           color=colour, edgecolor="k", zorder=5, label=f"{method.upper()} case setting")
+                ax.scatter([thesis["wall_seconds"]], [c.primary_metric_scale * thesis["metrics"][metric]], marker="*",
+                           s=160, color=colour, edgecolor="k", zorder=5, label=f"{method.upper()} case setting")
             k = cheapest_within(cost, err, rel=CHEAPEST_REL)
             speed = (thesis["wall_seconds"] / cost[k]) if thesis is not None and cost[k] > 0 else math.nan
             # what it costs this line to be as right as the case's own setting
