@@ -131,6 +131,37 @@ def test_mps_still_water_without_fluid_collisions_keeps_kinetic_energy_below_1e_
     assert abs(load) < LOAD_TOL
 
 
+COMPRESSIBLE_TANK = {**STILL_TANK, "dp": 0.05, "t_end": 4.0, "output_dt": 0.01, "probes": "P:0.25,0@wall"}
+
+
+def _tank_load(r):
+    ts, v = r.timeseries, r.manifest["parameters"]
+    return float(ts.P[ts.t >= 1.0].mean()) / (v["rho0"] * v["g"] * v["depth"]) - 1.0
+
+
+def test_mps_artificial_compressibility_keeps_the_hydrostatic_wall_pressure_at_mach_1_20_and_compresses_a_soft_fluid(tmp_path):
+    """The compressible PPE (compressibility alpha = 1/(rho0 c^2)) solves for the change of
+    pressure, so water at rest keeps the incompressible solve's wall pressure where c is well above
+    sqrt(g h) (alpha 1e-6: c 32 m/s, 20 sqrt(g h)), while a soft fluid (alpha 1e-5: c 10 m/s)
+    compresses under its own weight (rho g h / (rho0 c^2) = 2.5 %) and reads low. Still tank 0.5 x
+    0.25 m, dp 0.05, 4 s, wall pressure averaged from t = 1 s. Measured: -2.02 % (alpha 0), -1.57 %
+    (1e-6), -8.82 % (1e-5). Gates: within 1 % of the alpha-0 run at 1e-6; at least 3 % below it at
+    1e-5 (a compressibility that never reached the solve would read alike).
+
+    Longer still-tank runs (dp 0.025, 20 s; kinetic energy over the last 5 s in M g h, wall
+    pressure): with the collision model 1.05e-4 / -2.20 % (alpha 0), 5.7e-5 / -1.89 % (1e-7),
+    6.4e-5 / -2.12 % (1e-6), 7.4e-3 / -3.68 % (1e-5); under dynamic stabilisation without it
+    5.7e-5 / -1.15 %, 1.4e-4 / -1.51 %, 3.4e-4 / -1.62 %, 1.6e-2 / -6.57 %: the compressibility
+    does not bring still water below 1e-5 M g h."""
+    load = {a: _tank_load(require_ok(run_case("hydrostatic", tmp_path / f"a{a:g}", "mps", compressibility=a,
+                                              **COMPRESSIBLE_TANK)))
+            for a in (0.0, 1e-6, 1e-5)}
+    print("MPS still tank, wall pressure against rho g h by compressibility: "
+          + ", ".join(f"{a:g}: {x:+.2%}" for a, x in load.items()))
+    assert abs(load[1e-6] - load[0.0]) <= 0.01
+    assert load[1e-5] <= load[0.0] - 0.03
+
+
 def test_mps_still_water_without_fluid_collisions_or_stabilisation_goes_unstable(tmp_path):
     """What dynamic stabilisation is for: the standard scheme with the fluid-fluid collision model
     switched off and nothing in its place throws particles out of the still tank (t = 0.85 s here)."""

@@ -31,6 +31,7 @@ void register_mps(py::module_& m) {
       .def_readwrite("nu", &MPSParams::nu)
       .def_readwrite("re_n", &MPSParams::re_n).def_readwrite("re_lap", &MPSParams::re_lap)
       .def_readwrite("relaxation", &MPSParams::relaxation)
+      .def_readwrite("compressibility", &MPSParams::compressibility)
       .def_readwrite("divergence", &MPSParams::divergence)
       .def_readwrite("ecs", &MPSParams::ecs)
       .def_readwrite("laplacian", &MPSParams::laplacian)

@@ -205,11 +205,11 @@ void MPSBase::surface_pressure() {
 // of the projection method, whose known part goes to the right-hand side (A stays symmetric).
 void MPSBase::assemble_ppe(double dt) {
   surface_pressure();
-  ppe_matrix();
+  ppe_matrix(dt);
   ppe_source(dt);
 }
 
-void MPSBase::ppe_matrix() {
+void MPSBase::ppe_matrix(double dt) {
   const std::size_t n = s_.size();
   unknown_.assign(n, -1);
   row_particle_.clear();
@@ -244,6 +244,8 @@ void MPSBase::ppe_matrix() {
   const double c_lap = laplacian_constant(1.0);
   const double rho0 = p_.rho0;
   const bool ghosts = p_.dummy_hydrostatic;
+  // artificial compressibility (MPSParams::compressibility): kappa on the diagonal, kappa P^k known
+  const double kappa = p_.compressibility * rho0 / (dt * dt);
   if (ghosts) {  // g - a_w of every dummy, once per step (a_w costs a rigid-motion evaluation)
     ghost_gx_.resize(n);
     ghost_gy_.resize(n);
@@ -283,6 +285,10 @@ void MPSBase::ppe_matrix() {
     inner[diag_pos] = r;
     val[diag_pos] = diag;
     b_[r] = dirichlet;              // the known part; ppe_source subtracts the source
+    if (kappa > 0.0) {
+      val[diag_pos] += kappa;
+      b_[r] += kappa * s_.p[i];
+    }
     x0_[r] = acting_pressure(i);  // warm start
   }
 }

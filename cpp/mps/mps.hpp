@@ -31,6 +31,11 @@ struct MPSParams {
   double re_n = 0.021;             ///< radius for number density and gradient (Table 1: 2.1 dp)
   double re_lap = 0.041;           ///< radius for the Laplacian (Table 1: 4.1 dp)
   double relaxation = 0.01;        ///< gamma of the mixed source term (eq 34; Tanaka & Masunaga 2010)
+  /// Artificial compressibility alpha = 1/(rho0 c^2), 1/Pa (Ikeda et al. 2001; Kondo & Koshizuka
+  /// 2011): the PPE becomes lap P^{k+1} - (alpha rho0/dt^2)(P^{k+1} - P^k) = source, the
+  /// compressible continuity (1/(rho0 c^2)) DP/Dt = -div u; in still water P^{k+1} = P^k is kept,
+  /// so it damps the pressure's step-to-step jumps without biasing it. 0 = off (the thesis).
+  double compressibility = 0.0;
   PPEDivergence divergence = PPEDivergence::Eq9;
   /// Error-compensating source (Khayyer & Gotoh 2011): adds -(rho0/dt) (|eps| D^k + |D^k| eps) to the
   /// source, eps = n^k/n0 - 1 and D^k = (1/n0) Dn/Dt at the step's start: the number-density error

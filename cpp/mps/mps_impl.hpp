@@ -147,7 +147,7 @@ class MPSBase : public Solver {
   void explicit_step(double dt);   // eq 27 with the eq 10 Laplacian -> u*
   void surface_pressure();          // Dirichlet value of the free-surface particles
   void assemble_ppe(double dt);    // surface pressure, matrix, source
-  void ppe_matrix();               // unknowns, -lap (eq 10) and the known part of b
+  void ppe_matrix(double dt);      // unknowns, -lap (eq 10) [+ compressibility] and the known part of b
   void ppe_source(double dt);      // b -= source (PPESource)
   void solve_ppe();
   void pressure_update(double dt); // eq 8 with P_min, then x += u dt

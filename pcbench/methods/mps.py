@@ -26,6 +26,9 @@ PARAMS = ParamSet([
           low=1.0, high=8.0, low_open=True),
     Param("relaxation", 0.01, "-", "relaxation coefficient gamma of the mixed PPE source term (eq 34)",
           low=0.0, high=1.0, cpp=True),
+    Param("compressibility", 0.0, "1/Pa", "artificial compressibility alpha = 1/(rho0 c^2) of the PPE "
+          "(Ikeda et al. 2001; Kondo & Koshizuka 2011): lap P - alpha rho0/dt^2 (P - P_previous) = "
+          "source; 1e-7 is c = 100 m/s; 0 = off (the thesis)", low=0.0, high=1e-3, cpp=True),
     Param("divergence", "eq9", "-", "divergence of u* in the PPE source: eq9 (thesis eq 9) or hs, "
           "the higher-order source -(1/n0) Dn/Dt (Khayyer & Gotoh 2009)", kind=str, choices=("eq9", "hs"),
           cpp=True),
