@@ -9,8 +9,10 @@ import pytest
 
 from conftest import require_ok, run_case
 from pcbench.analysis.impacts import dominant_period, impact_statistics
-from pcbench.analysis.sloshing import (density_error_after_start, faltinsen_error, forced_response_noise,
-                                       spheric10_impacts, spheric10_summary, thesis_impacts)
+from pcbench.analysis.sloshing import (FALTINSEN, density_error_after_start, faltinsen_error,
+                                       forced_response_noise, linear_sway_elevation, spheric10_impacts,
+                                       spheric10_summary, thesis_impacts)
+from pcbench.reference import load_reference
 
 PERIOD = 1.3
 # The mission's targets (the strict xfails hold those it misses) and, per model, the gates at 1.5x
@@ -23,6 +25,11 @@ DENSITY_TOL = {"sph-adami": 0.01, "sph-dbc": 0.0055}
 DBC_PEAK_RATIO = 3.2       # DBC's mean impact peak over the others' largest: measured 4.78
 FALTINSEN_TOL = 0.15       # elevation RMS error / max |eta_exp|, 0-10 s (target)
 FALTINSEN_GATE = 0.25      # measured 20.8 % at dp 0.02
+# Faltinsen's first forcing period against linear sloshing theory (rms / max |eta_linear|): SPH
+# 2.8 / 6.6 / 5.7 % at dp 0.04 / 0.02 / 0.01, MPS 3.1 / 2.6 % at dp 0.04 / 0.02; a doubled gravity
+# reads 40 %. The converged SPH's 6.6 % is the second-order crest (+10 % at t = 1.1 s, the trough
+# 6 % shallower), not an error of the scheme: the gate is 1.5x it.
+LINEAR_FIRST_PERIOD_TOL = 0.10
 SPHERIC_DT_TOL = 0.05      # s, each impact time (target)
 SPHERIC_DT_GATE = 0.145    # s; measured largest |error| 0.096 s
 SPHERIC_PEAK_TOL = 0.35    # mean peak over the impacts (target)
@@ -167,6 +174,60 @@ def test_faltinsen_elevation_rms_error_within_25pct_at_coarse_resolution(faltins
     or the tank moving the other way, gives errors near 100 %)."""
     e = faltinsen_error(faltinsen_run.timeseries)
     assert e["rms_rel"] <= FALTINSEN_GATE
+
+
+def test_linear_sway_elevation_closed_form_matches_the_modal_equations_integrated_numerically():
+    """The closed form of linear_sway_elevation against its own modal equations integrated by
+    scipy (40 modes, the Faltinsen tank started from rest): the same elevation to 1e-6 m over
+    three periods; and at t = 0 none anywhere in the tank (to 0.1 mm: at the walls the cosine series
+    of x - l/2 converges as 1/n, 0.03 mm with the 400 modes kept)."""
+    from scipy.integrate import solve_ivp
+    l, h, A, T, g, x = 1.73, 0.6, 0.032, 1.3, 9.81, 0.05
+    w, n = 2 * np.pi / T, 2.0 * np.arange(40) + 1.0
+    k = n * np.pi / l
+    wn2, c = g * k * np.tanh(k * h), -4.0 * l / (n * np.pi) ** 2
+    t = np.linspace(0.0, 3 * T, 400)
+    sol = solve_ivp(lambda s, y: np.concatenate([y[40:], -wn2 * y[:40] - c * A * w ** 3 * np.sin(w * s)]),
+                    (0.0, t[-1]), np.concatenate([np.zeros(40), c * A * w * w]), t_eval=t, rtol=1e-11, atol=1e-13)
+    x2 = -A * w * w * np.cos(w * t)             # X = A (cos w t - 1): phase 90 deg
+    eta_ode = -(x2 * (x - 0.5 * l) + np.cos(k * x) @ sol.y[40:]) / g
+    eta = linear_sway_elevation(t, x, l, h, A, T, 90.0, g, modes=40)
+    assert np.max(np.abs(eta - eta_ode)) < 1e-6
+    assert np.max(np.abs(eta)) > 0.05
+    for xi in (0.0, 0.05, 0.5, 1.2, l):
+        assert abs(linear_sway_elevation(np.array([0.0]), xi, l, h, A, T, 90.0, g)[0]) < 1e-4
+
+
+def _first_period_against_linear_theory(r):
+    ts, v = r.timeseries, r.manifest["parameters"]
+    first = ts[ts.t <= v["period"] + 1e-9]
+    lin = linear_sway_elevation(first.t, 0.05, v["tank_length"], v["depth"], v["amplitude"], v["period"],
+                                v["phase"], v["g"])
+    return float(np.sqrt(np.mean((first.eta - lin) ** 2)) / np.max(np.abs(lin)))
+
+
+@pytest.fixture(scope="module")
+def faltinsen_first_period_mps(tmp_path_factory):
+    return require_ok(run_case("sloshing_faltinsen", tmp_path_factory.mktemp("faltinsen-mps"), "mps", dp=0.04,
+                               t_end=1.3))
+
+
+@pytest.mark.acceptance
+@pytest.mark.parametrize("method", ["sph", "mps"])
+def test_faltinsen_first_period_follows_linear_sloshing_theory_within_10pct(method, request):
+    """The gauge over the first forcing period against linear potential flow (rms over the largest
+    linear |eta|): SPH at dp 0.02 (the 10 s run above), MPS at dp 0.04. Also printed: the stored
+    record against the same theory, which lags it (its first crest 0.06 s later and 16 % below the
+    converged SPH's): the floor under the 0-10 s RMS error against the record."""
+    r = request.getfixturevalue("faltinsen_run" if method == "sph" else "faltinsen_first_period_mps")
+    e = _first_period_against_linear_theory(r)
+    ref = load_reference(FALTINSEN).data
+    first = ref[ref.t <= 1.3]
+    lin = linear_sway_elevation(first.t, 0.05, 1.73, 0.6, 0.032, 1.3, 90.0)
+    rec = float(np.sqrt(np.mean((first.eta - lin) ** 2)) / np.max(np.abs(lin)))
+    print(f"{method} dp {r.manifest['parameters']['dp']}: first period rms {e:.2%} of the linear amplitude; "
+          f"the record against linear theory {rec:.2%}")
+    assert e <= LINEAR_FIRST_PERIOD_TOL
 
 
 # ---------------------------------------------------------------- SPHERIC Test 10

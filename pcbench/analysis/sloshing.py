@@ -1,5 +1,7 @@
 """Sloshing runs against their experiments: the thesis tank's impact statistics, Faltinsen et al.
-(2000) elevation, SPHERIC Test 10 sensor-1 impacts. Shared by the acceptance tests and the report.
+(2000) elevation, SPHERIC Test 10 sensor-1 impacts; and the linear potential-flow answer of a
+rectangular tank swayed from rest (:func:`linear_sway_elevation`). Shared by the acceptance tests
+and the report.
 The simulation is interpolated to the experiment's sample times, never the reverse.
 
 Constants: ``SPHERIC10_IMPACTS``, the nominal impact times of the stored SPHERIC Test 10 record
@@ -102,6 +104,83 @@ def faltinsen_error(ts, column: str = "eta") -> dict:
     return {"points": int(len(sel)), "t_end": t_end, "rms": float(np.sqrt(np.mean(err ** 2))) if len(sel) else float("nan"),
             "max_abs_eta_exp": scale,
             "rms_rel": float(np.sqrt(np.mean(err ** 2)) / scale) if len(sel) else float("nan")}
+
+
+def linear_sway_elevation(t, x: float, tank_length: float, depth: float, amplitude: float, period: float,
+                          phase_deg: float = 0.0, g: float = 9.81, modes: int = 400) -> np.ndarray:
+    """Free-surface elevation of linear potential-flow sloshing in a rectangular tank swayed from rest.
+
+    The tank (length ``l``, depth ``h``) moves by ``X(t) = A (sin(w t + phase) - sin(phase))``, the
+    case's harmonic sway without a ramp, its water at rest at t = 0. In the tank frame (Faltinsen &
+    Timokha 2009, Sloshing, ch. 5, linear modal theory) the absolute potential is ``dX/dt x + phi``
+    with ``phi = sum_n a_n(t) cos(k_n x) cosh(k_n (z + h)) / cosh(k_n h)``, ``k_n = n pi / l`` (odd
+    n; even modes are not forced), and the free-surface conditions give
+
+    - ``a_n'' + w_n^2 a_n = -c_n d3X/dt3``, with ``w_n^2 = g k_n tanh(k_n h)`` and
+      ``c_n = -4 l / (n pi)^2``, the cosine coefficients of ``x - l / 2`` on ``[0, l]``;
+    - ``eta(x, t) = -(d2X/dt2 (x - l / 2) + sum_n a_n'(t) cos(k_n x)) / g``.
+
+    Starting from rest, ``a_n(0) = 0`` and ``a_n'(0) = -c_n d2X/dt2(0)`` (so that ``eta(x, 0) = 0``);
+    each mode is solved in closed form. No damping: valid while the elevation is small against the
+    depth and the wavelength (the first forcing periods of a moderate sway).
+
+    Parameters
+    ----------
+    t : array_like
+        Times, s.
+    x : float
+        Distance of the gauge from the left wall, m (tank frame).
+    tank_length, depth : float
+        Tank length and still-water depth, m.
+    amplitude : float
+        Sway amplitude A, m.
+    period : float
+        Sway period, s; not a natural period of a forced mode.
+    phase_deg : float, optional
+        Phase of the sway, degrees (90: ``X = A (cos w t - 1)``, a start from rest).
+    g : float, optional
+        Gravity, m/s^2.
+    modes : int, optional
+        Number of odd modes kept.
+
+    Returns
+    -------
+    numpy.ndarray
+        The elevation at ``x``, m above the still level, at each time.
+
+    Raises
+    ------
+    ValueError
+        If ``period`` is a natural period of a forced mode (the undamped response is unbounded).
+
+    Examples
+    --------
+    A slow sway tilts the surface by the tank's acceleration, ``eta = -X'' (x - l/2) / g``, plus the
+    free sloshing its start leaves (undamped, 3 % of the tilt here):
+
+    >>> import numpy as np
+    >>> w = 2 * np.pi / 50.0
+    >>> eta = linear_sway_elevation(np.array([12.0]), 0.0, 1.0, 0.5, 0.01, 50.0)
+    >>> quasi_static = -(-0.01 * w * w * np.sin(w * 12.0)) * (0.0 - 0.5) / 9.81
+    >>> round(float(eta[0] / quasi_static), 2)
+    0.98
+    """
+    t = np.asarray(t, float)
+    l, h, A = float(tank_length), float(depth), float(amplitude)
+    w, ph = 2.0 * np.pi / period, np.radians(phase_deg)
+    n = 2.0 * np.arange(modes) + 1.0
+    k = n * np.pi / l
+    wn = np.sqrt(g * k * np.tanh(k * h))
+    if np.any(np.isclose(wn, w, rtol=1e-9)):
+        raise ValueError(f"period {period} s is a natural period of the tank: the linear response is unbounded")
+    c = -4.0 * l / (n * np.pi) ** 2
+    x2 = -A * w * w * np.sin(w * t + ph)                 # the tank's acceleration d2X/dt2
+    P = c * A * w ** 3 / (wn ** 2 - w ** 2)              # forced part a_n = P cos(w t + phase)
+    C1 = -P * np.cos(ph)                                 # free part C1 cos(w_n t) + C2 sin(w_n t)
+    C2 = (c * A * w * w * np.sin(ph) + P * w * np.sin(ph)) / wn
+    tt = t[:, None]
+    da = -P * w * np.sin(w * tt + ph) - C1 * wn * np.sin(wn * tt) + C2 * wn * np.cos(wn * tt)
+    return -(x2 * (x - 0.5 * l) + da @ np.cos(k * x)) / g
 
 
 def spheric10_experiment():
