@@ -27,7 +27,7 @@ FALTINSEN_TOL = 0.15       # elevation RMS error / max |eta_exp|, 0-10 s (target
 FALTINSEN_GATE = 0.25      # measured 20.8 % at dp 0.02
 # Faltinsen's first forcing period against linear sloshing theory (rms / max |eta_linear|): SPH
 # 2.8 / 6.6 / 5.7 % at dp 0.04 / 0.02 / 0.01, MPS 3.1 / 2.6 % at dp 0.04 / 0.02; a doubled gravity
-# reads 40 %. The converged SPH's 6.6 % is the second-order crest (+10 % at t = 1.1 s, the trough
+# reads 40 %. The converged SPH's 6.6 % is the second-order crest (+10 % at t = 1.06 s, the trough
 # 6 % shallower), not an error of the scheme: the gate is 1.5x it.
 LINEAR_FIRST_PERIOD_TOL = 0.10
 SPHERIC_DT_TOL = 0.05      # s, each impact time (target)
@@ -217,7 +217,7 @@ def faltinsen_first_period_mps(tmp_path_factory):
 def test_faltinsen_first_period_follows_linear_sloshing_theory_within_10pct(method, request):
     """The gauge over the first forcing period against linear potential flow (rms over the largest
     linear |eta|): SPH at dp 0.02 (the 10 s run above), MPS at dp 0.04. Also printed: the stored
-    record against the same theory, which lags it (its first crest 0.06 s later and 16 % below the
+    record against the same theory, which lags it (its first crest 0.10 s later and 16 % below the
     converged SPH's): the floor under the 0-10 s RMS error against the record."""
     r = request.getfixturevalue("faltinsen_run" if method == "sph" else "faltinsen_first_period_mps")
     e = _first_period_against_linear_theory(r)
