@@ -30,7 +30,7 @@ WRONG_RUNS = {
     "hydrostatic": ("mps", {**STILL_TANK, "dp": 0.05, "t_end": 0.5}, "wall_pressure_error", {"g": 2 * G}),
     "buchner": ("sph", {"dp": 0.04, "t_end": 1.0, "wall": "adami", "delta": 0.1, "alpha": 0.05, "collision_a": 0.8,
                         "max_density_deviation": 0.5, "parts_out_max": 0.005}, "impact_time_error", {"g": 2 * G}),
-    "sloshing": ("mps", {"dp": 0.02, "t_end": 4.0}, "impact_period_error", {"period": 1.6}),
+    "sloshing": ("mps", {"dp": 0.02, "t_end": 5.5}, "impact_period_error", {"period": 1.6}),
     "sloshing_faltinsen": ("mps", {"dp": 0.04, "t_end": 3.0}, "elevation_rms_error", {"g": 2 * G}),
     "sloshing_spheric10": ("sph", {"dp": 0.012, "t_end": 2.8}, "impact_time_shift_s", {"g": 2 * G}),
     "standing_wave": ("sph", {"dp": 0.02, "t_end": 5.0}, "period_error", {"g": 2 * G}),

@@ -7,11 +7,14 @@
     alpha h c0 / 8 = 2.65e-3 (2838x water); at dp 0.02 / 0.005 (4 s) it reads 3.7e-3 / 3.5e-3
     where alpha h c0 / 8 gives 5.3e-3 / 1.3e-3: past dp 0.01 another sink, not alpha, dominates.
   - low-dissipation set (alpha 0, laminar nu 1e-6, Fourtakas delta 0.1, shifting A 2 on every 4th
-    step): nu_eff 1.1e-4 (110x water), 24x below the thesis scheme's alpha h c0 / 8 but 22x above
-    the 5x-water target; with shifting on every step 308x (9.2x below). Without
-    shifting the same set turns noisy after 5 s (kinetic-energy peaks grow: nu_eff reads -537x).
-    In still water (a = 1e-7 m) this set's kinetic energy rises from 9e-6 J to 3e-4 J within
-    2.5 s: motion a still tank should not have, the noise floor that limits the decay reading.
+    step, the density's Verlet forward step on every 10th): nu_eff 1.70e-3 (1704x water), 1.56x
+    below the thesis scheme's alpha h c0 / 8 and 340x above the 5x-water target; 1721x with
+    shifting on every step. On the predictor-corrector (no leapfrog) the same set reads 1659x,
+    without shifting 1155x, with delta 0.02 1467x: neither term alone holds the decay.
+  - with the density's forward step on every 40th step only (the velocity's rate) the set read
+    110x: the leapfrog's odd-even density mode, unstable with density diffusion, fed the wave
+    the energy its dissipation took (without shifting the kinetic-energy peaks then grew: -537x),
+    and the same mode stops SPHERIC 10 at dp 0.006 and a flume at Mach 1/10 (the test below).
   - the period (twice the spacing of the kinetic-energy peaks) is 6.3 % short of the linear
     theory's 1.030 s with either scheme at dp 0.02, 0.01 and 0.005 (0.965 s from the surface at
     the left wall): not a resolution effect; MPS reads 3.3 % off. Printed, not gated.
@@ -34,7 +37,7 @@ from pcbench.runner import resolve
 from conftest import G, RHO, STILL_TANK, require_ok, run_case, still_tank_wall_error
 
 LOW_DISSIPATION = {"alpha": 0.0, "nu": 1e-6, "delta": 0.1, "diffusion": "fourtakas", "shifting": 2.0,
-                   "shifting_every": 4}
+                   "shifting_every": 4, "verlet_density_reset_every": 10}
 WAVE = {"dp": 0.01, "t_end": 8.25}
 
 
@@ -67,22 +70,23 @@ def test_standing_wave_decay_of_the_thesis_scheme_matches_its_artificial_viscosi
 
 
 @pytest.mark.acceptance
-def test_low_dissipation_set_numerical_viscosity_at_least_16x_below_the_thesis_scheme_on_the_standing_wave(low_dissipation_wave):
-    """Measured 110x water against the thesis scheme's alpha h c0 / 8 = 2652x (ratio 24); gates: at
-    most 165x water (1.5x the measured) and at least 16x below the thesis scheme's (24 / 1.5)."""
+def test_low_dissipation_set_numerical_viscosity_below_0p8x_the_thesis_artificial_viscosity_on_the_standing_wave(low_dissipation_wave):
+    """Measured 1704x water against the thesis scheme's alpha h c0 / 8 = 2652x (ratio 0.64); gates:
+    at most 0.8 of the thesis scheme's (a quarter above the measured ratio) and 1.5x the measured."""
     m = wave_metrics(low_dissipation_wave)
     v = resolve("standing_wave", "sph", alpha=0.1, **WAVE)[2]
     thesis = 0.1 * v["h_factor"] * v["dp"] * v["c0"] / 8.0 / 1e-6
     print(f"low-dissipation set: nu_eff {m['viscosity_over_water']:.1f}x water (thesis alpha h c0/8: "
           f"{thesis:.0f}x), period error {m['period_error']:.4f}")
-    assert 0.0 < m["viscosity_over_water"] <= 165.0
-    assert m["viscosity_over_water"] * 16.0 <= thesis
+    assert 0.0 < m["viscosity_over_water"] <= 1.5 * 1704.0
+    assert m["viscosity_over_water"] <= 0.8 * thesis
 
 
 @pytest.mark.acceptance
 @pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="110x water measured: the still-water noise floor of the set (module docstring) "
-                          "limits it; the mission asks at most 5x at 20 particles per depth")
+                   reason="1704x water measured (module docstring): the set's density diffusion and shifting "
+                          "each dissipate hundreds of times water's viscosity at 20 particles per depth; the "
+                          "mission asks at most 5x")
 def test_low_dissipation_set_numerical_viscosity_at_most_5x_water_at_20_particles_per_depth(low_dissipation_wave):
     assert wave_metrics(low_dissipation_wave)["viscosity_over_water"] <= 5.0
 
@@ -175,7 +179,8 @@ def test_particle_order_diagnostics_read_1_dp_on_the_starting_lattice_and_stay_o
                                                                                        low_dissipation_wave):
     """nn_p10 and nn_min (nearest-neighbour distance, in dp) are exactly 1 at t = 0 (the lattice).
     Through the standing wave (8 s) the least nn_p10 / nn_min measured 0.985 / 0.954 (thesis) and
-    0.949 / 0.639 (low dissipation; 0.950 / 0.714 with shifting on every step); gates 0.9 / 0.6. The mission's long-run bounds (0.7 / 0.3
+    0.977 / 0.775 (low dissipation; 0.949 / 0.639 with the density's forward step on every 40th
+    step only); gates 0.9 / 0.6. The mission's long-run bounds (0.7 / 0.3
     after 5e5 steps of a forced shallow tank) are a workflow-length run, not gated here."""
     ts = (thesis_wave if scheme == "thesis" else low_dissipation_wave).timeseries
     assert ts["nn_p10"].iloc[0] == pytest.approx(1.0, abs=1e-9)
@@ -211,3 +216,25 @@ def test_shifting_every_n_steps_moves_particles_only_on_every_nth_step(every):
         single = one.energy_budget()["shifting"] - before
         print(f"shift energy at step {every}: every {every} {changes[every - 1]:.3e}, every step {single:.3e} J/m")
         assert changes[every - 1] / single == pytest.approx(every, rel=0.2)
+
+
+FLUME_MACH_10 = {"dp": 0.04, "depth": 0.3, "flume_length": 3.0, "period": 1.5, "wave_height": 0.03,
+                 "ramp_periods": 1.0, "end": "damping", "probes": "G1:1.2,0.3@eta", "c0_factor": 10.0,
+                 "t_end": 1.5, "scheme": "low_dissipation"}
+
+
+def test_low_dissipation_flume_at_mach_1_10_runs_only_with_the_density_forward_step_every_10th_step(tmp_path):
+    """Leapfrog is unstable for a diffusive term (Durran 2010, sec. 2.3): with density diffusion and
+    no artificial viscosity the Verlet density's odd-even mode grows between forward steps. On a
+    linear flume (h 0.3 m, dp 0.04, c0 = 10 sqrt(g h)) the set with the density's forward step on
+    every 40th step stops at t = 0.66 s on a density error beyond 0.2 (measured); with the preset's
+    every 10th step it runs (largest density error 1.0 % over 10 s, 7.8 % off Biesel's height).
+    Run to 1.5 s, about twice the measured failure time."""
+    bad = run_case("wavemaker", tmp_path / "every40", verlet_density_reset_every=40, **FLUME_MACH_10)
+    print(f"density forward step every 40th: {bad.manifest['status']} {bad.manifest['message'][:100]}")
+    assert bad.manifest["status"] == "unstable" and "density error" in bad.manifest["message"]
+    good = require_ok(run_case("wavemaker", tmp_path / "preset", **FLUME_MACH_10))
+    err = float(good.timeseries["max_density_error"].max())
+    print(f"preset (every 10th): completed, largest density error {err:.4f}")
+    assert good.manifest["parameters"]["verlet_density_reset_every"] == 10
+    assert err < 0.05

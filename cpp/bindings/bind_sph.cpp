@@ -38,6 +38,7 @@ void register_sph(py::module_& m) {
       .def_readwrite("shifting_every", &SPHParams::shifting_every)
       .def_readwrite("shepard_every", &SPHParams::shepard_every)
       .def_readwrite("verlet_reset_every", &SPHParams::verlet_reset_every)
+      .def_readwrite("verlet_density_reset_every", &SPHParams::verlet_density_reset_every)
       .def_readwrite("integrator", &SPHParams::integrator)
       .def_readwrite("wall", &SPHParams::wall)
       .def_readwrite("wall_viscosity", &SPHParams::wall_viscosity)

@@ -50,6 +50,11 @@ struct SPHParams {
   double cfl = 0.2;                ///< eq 38
   int shepard_every = 0;           ///< Shepard filter (eq 20) every N steps; 0 = off
   int verlet_reset_every = 40;     ///< Verlet: every M steps a forward step (thesis 2.7.1.2)
+  /// Verlet: the density alone takes a forward step every M steps (0 = with the velocity, every
+  /// verlet_reset_every). The leapfrog is unstable for a diffusive term (Durran 2010, Numerical
+  /// Methods for Fluid Dynamics, sec. 2.3): with density diffusion its odd-even density mode grows
+  /// between forward steps, which the velocity's leapfrog does not need.
+  int verlet_density_reset_every = 0;
   Integrator integrator = Integrator::Verlet;
   WallTreatment wall = WallTreatment::DBC;
   bool wall_viscosity = false;     ///< Adami: artificial viscosity also between fluid and wall (Fig. 29)

@@ -406,6 +406,7 @@ class WCSPH final : public Solver {
     dt = clamp_dt_to(time_step(), t_target);
     book_wall_work(dt);
     const bool euler = p_.verlet_reset_every > 0 && (step_ % p_.verlet_reset_every == 0);
+    const bool euler_rho = p_.verlet_density_reset_every > 0 ? step_ % p_.verlet_density_reset_every == 0 : euler;
     const std::size_t n = s_.size();
     const double dt2h = 0.5 * dt * dt;
 #pragma omp parallel for schedule(static)
@@ -417,15 +418,15 @@ class WCSPH final : public Solver {
         s_.y[i] += vyr * dt + s_.ay[i] * dt2h;
         double vxn, vyn, rn;
         if (euler) {
-          vxn = s_.vx[i] + dt * s_.ax[i]; vyn = s_.vy[i] + dt * s_.ay[i]; rn = s_.rho[i] + dt * s_.drho[i];
-        } else {  // eq 53, 55
+          vxn = s_.vx[i] + dt * s_.ax[i]; vyn = s_.vy[i] + dt * s_.ay[i];
+        } else {  // eq 53
           vxn = s_.vx_old[i] + 2 * dt * s_.ax[i]; vyn = s_.vy_old[i] + 2 * dt * s_.ay[i];
-          rn = s_.rho_old[i] + 2 * dt * s_.drho[i];
         }
+        rn = euler_rho ? s_.rho[i] + dt * s_.drho[i] : s_.rho_old[i] + 2 * dt * s_.drho[i];  // eq 55
         s_.vx_old[i] = s_.vx[i]; s_.vy_old[i] = s_.vy[i]; s_.rho_old[i] = s_.rho[i];
         s_.vx[i] = vxn; s_.vy[i] = vyn; s_.rho[i] = rn;
       } else if constexpr (!kAdami) {
-        const double rn = euler ? s_.rho[i] + dt * s_.drho[i] : s_.rho_old[i] + 2 * dt * s_.drho[i];
+        const double rn = euler_rho ? s_.rho[i] + dt * s_.drho[i] : s_.rho_old[i] + 2 * dt * s_.drho[i];
         s_.rho_old[i] = s_.rho[i];
         s_.rho[i] = wall_density(rn);
       }

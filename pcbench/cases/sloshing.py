@@ -251,7 +251,10 @@ class Sloshing(Case):
         """
         return {}
 
-    accuracy_defaults = {"t_end": 6.0}    # four periods of the thesis tank: three impacts after start-up
+    # the thesis' own duration: seven whole periods after the two of start-up (with 6 s, three
+    # impacts, the period read their jitter: 0.25 % at dp 0.01, 3.7 % at dp 0.005)
+    accuracy_defaults = {"t_end": 12.0}
+    metric_skip_cycles = 2
     primary_metric = "impact_period_error"
 
     def characteristic_velocity(self, v: dict) -> float:
@@ -293,14 +296,16 @@ class Sloshing(Case):
         Returns
         -------
         dict
-            ``impact_period_error``: ``abs(T_impacts / period - 1)`` after the first cycle,
-            ``T_impacts`` from :func:`pcbench.analysis.sloshing.thesis_impacts`; NaN without a
-            probe P or for a run shorter than three periods.
+            ``impact_period_error``: ``abs(T_impacts / period - 1)`` after the first
+            ``metric_skip_cycles`` (2) cycles of start-up, ``T_impacts`` from
+            :func:`pcbench.analysis.sloshing.thesis_impacts`; NaN without a probe P or for a run
+            shorter than two periods after the start-up.
         """
         from ..analysis.sloshing import thesis_impacts
-        if "P" not in ts or float(ts["t"].max()) < 3.0 * v["period"]:
+        skip = self.metric_skip_cycles
+        if "P" not in ts or float(ts["t"].max()) < (skip + 2.0) * v["period"]:
             return {"impact_period_error": float("nan")}
-        st = thesis_impacts(ts, v["period"])
+        st = thesis_impacts(ts, v["period"], skip_cycles=skip)
         return {"impact_period_error": abs(st.period / v["period"] - 1.0)}
 
 

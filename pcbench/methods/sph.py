@@ -12,13 +12,16 @@ from .walls import COLLISION_WALL, attach_case
 # Presets of pair terms (what `scheme=NAME` sets where the run does not): low_dissipation =
 # Fourtakas density diffusion, laminar viscosity of water in place of the artificial one, particle
 # shifting on every 4th step (at a quarter of its cost: on the standing wave it dissipates less
-# than shifting every step, on the dam-break front it reads the same); riemann = the Riemann pair
+# than shifting every step, on the dam-break front it reads the same), and the Verlet forward step
+# every 10th step instead of every 40th (without artificial viscosity the leapfrog's odd-even
+# density mode grows between forward steps: with 40, SPHERIC 10 at dp 0.006 stops at 1.35 s and a
+# flume at Mach 1/10 at 0.66 s, each on a density error beyond 0.2); riemann = the Riemann pair
 # pressure (its own continuity flux, no delta term) with the laminar viscosity of water and particle
 # shifting, on the predictor-corrector integrator.
 SCHEMES = {
     "thesis": {},
     "low_dissipation": {"alpha": 0.0, "nu": 1.0e-6, "delta": 0.1, "diffusion": "fourtakas", "shifting": 2.0,
-                        "shifting_every": 4},
+                        "shifting_every": 4, "verlet_density_reset_every": 10},
     "riemann": {"pair_pressure": "riemann", "alpha": 0.0, "nu": 1.0e-6, "delta": 0.0, "shifting": 2.0,
                 "integrator": "predictor_corrector"},
 }
@@ -47,6 +50,10 @@ PARAMS = ParamSet([
     Param("cfl", 0.2, "-", "Courant number of the variable time step (eq 38)", low=0.0, high=1.0,
           low_open=True, cpp=True),
     Param("verlet_reset_every", 40, "steps", "Verlet: forward step every M steps", kind=int, low=1, cpp=True),
+    Param("verlet_density_reset_every", 0, "steps", "Verlet: the density alone takes a forward step every "
+          "M steps; 0 = with the velocity (verlet_reset_every). The leapfrog is unstable for a diffusive "
+          "term (Durran 2010, sec. 2.3): with density diffusion (delta > 0) and no artificial viscosity "
+          "its odd-even density mode can grow between forward steps", kind=int, low=0, cpp=True),
     Param("xsph_eps", 0.0, "-", "XSPH coefficient (eq 26); 0 compiles the term out", low=0.0, high=1.0, cpp=True),
     Param("delta", 0.0, "-", "density diffusion coefficient delta (formula: `diffusion`); 0 compiles "
           "it out, 0.1 is usual", low=0.0, high=1.0, cpp=True),

@@ -66,7 +66,7 @@ studies:
                     set: {tank_length: 0.5, depth: 0.25, tank_height: 0.3, t_end: 0.5},
                     grid: {c0_factor: [10, 20]}}
       buchner: {case: buchner, methods: [sph, mps], dp: [0.04], grid: {c0_factor: [20]}}
-      sloshing: {case: sloshing, methods: [sph, mps], dp: [0.02], grid: {c0_factor: [20]}}
+      sloshing: {case: sloshing, methods: [sph, mps], dp: [0.02], set: {t_end: 6.0}, grid: {c0_factor: [20]}}
       faltinsen: {case: sloshing_faltinsen, methods: [sph, mps], dp: [0.04], set: {t_end: 6.0}}
       spheric10: {case: sloshing_spheric10, methods: [sph, mps], dp: [0.024], grid: {c0_factor: [20]}}
       standing_wave: {case: standing_wave, methods: [sph, mps], dp: [0.04],
