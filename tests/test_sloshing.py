@@ -33,8 +33,11 @@ LINEAR_FIRST_PERIOD_TOL = 0.10
 SPHERIC_DT_TOL = 0.05      # s, each impact time (target)
 SPHERIC_DT_GATE = 0.145    # s; measured largest |error| 0.096 s
 SPHERIC_PEAK_TOL = 0.35    # mean peak over the impacts (target)
-SPHERIC_PEAK_GATE = 3.40   # measured +226.8 %
-SPHERIC_IMPULSE_TOL = 0.092  # mean pressure impulse: measured +6.1 % (the target is 25 %)
+SPHERIC_PEAK_GATE = 3.40   # measured +226.8 % (+185.4 % on a later build: the peaks are chaotic)
+# mean pressure impulse, dips under IMPULSE_GAP bridged in both records: measured +1.9 % (the
+# experiment's mean 301 Pa s); the gate stays at 1.5x the +6.1 % an earlier build read, since the
+# run's peaks part from build to build (the target is 25 %)
+SPHERIC_IMPULSE_TOL = 0.092
 
 
 def _synthetic_impacts(period=1.3, cycles=6, rise=0.02, peak=4000.0, t_hit=0.4, dt=1e-4):
@@ -84,6 +87,26 @@ def test_forced_response_noise_separates_three_harmonics_from_white_noise_within
     assert forced_response_noise(t, clean, T, 2 * T)["ratio"] < 1e-10
     fourth = forced_response_noise(t, clean + 20 * np.cos(4 * w * t), T, 2 * T)
     assert fourth["residual_rms"] == pytest.approx(20 / np.sqrt(2), rel=0.02)
+
+
+def test_impact_impulse_bridges_a_dip_shorter_than_max_gap_and_stops_at_a_longer_one():
+    """A 1000 Pa plateau over [1.0, 1.1] s sampled every 5 ms, with one sample at -40 Pa in the
+    middle (a ringing sensor): without max_gap the impulse ends at the dip (about half of the
+    100 Pa s plateau); with max_gap 12 ms it spans the plateau, less the dip's sample; a dip of
+    30 ms is not bridged."""
+    from pcbench.analysis.impacts import match_impacts
+    t = np.round(np.arange(0.0, 2.0, 0.005), 6)
+    p = np.where((t >= 1.0) & (t <= 1.1), 1000.0, 0.0)
+    p[t == 1.08] = -40.0
+    p[t == 1.03] = 1500.0                      # the peak, before the dip
+    whole = match_impacts(t, p, [1.03], 0.4, max_gap=0.012)[0]["impulse"]
+    cut = match_impacts(t, p, [1.03], 0.4)[0]["impulse"]
+    exact = np.trapezoid(p[(t >= 1.0) & (t <= 1.1)], t[(t >= 1.0) & (t <= 1.1)])
+    assert whole == pytest.approx(exact, rel=1e-9)
+    assert cut < 0.85 * exact
+    p[(t >= 1.065) & (t <= 1.09)] = -40.0      # 30 ms below 10 % of the peak
+    assert (match_impacts(t, p, [1.03], 0.4, max_gap=0.012)[0]["impulse"]
+            == pytest.approx(match_impacts(t, p, [1.03], 0.4)[0]["impulse"], rel=1e-9))
 
 
 def test_dominant_period_of_a_noisy_periodic_trace_within_0p5pct():

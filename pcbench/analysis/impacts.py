@@ -141,13 +141,21 @@ def moving_mean(t: np.ndarray, p: np.ndarray, window: float) -> np.ndarray:
     return np.convolve(np.pad(p, (n // 2, n - 1 - n // 2), mode="edge"), kernel, mode="valid")
 
 
-def _impulse(t, p, k, level):
-    lo = k
-    while lo > 0 and p[lo - 1] > level:
-        lo -= 1
-    hi = k
-    while hi < p.size - 1 and p[hi + 1] > level:
-        hi += 1
+def _impulse(t, p, k, level, max_gap: float = 0.0):
+    """Integral of p dt over the interval around sample k where p exceeds `level`; dips below it
+    shorter than `max_gap` seconds (a ringing sensor, an envelope sampled in windows) are bridged
+    and integrated with their values."""
+    def reach(i, step):
+        edge = i
+        while 0 <= i + step < p.size:
+            j = i + step
+            while 0 <= j < p.size and p[j] <= level and abs(t[j] - t[edge]) < max_gap:
+                j += step
+            if not (0 <= j < p.size) or p[j] <= level:
+                break
+            edge = i = j
+        return edge
+    lo, hi = reach(k, -1), reach(k, 1)
     return float(np.trapezoid(p[lo:hi + 1], t[lo:hi + 1])) if hi > lo else 0.0
 
 
@@ -224,7 +232,8 @@ def impact_statistics(t, p, period: float, t_start: float = 0.0, t_end: float | 
     return out
 
 
-def match_impacts(t_sim, p_sim, t_exp_peaks, window: float, smooth: float = 0.0) -> list[dict]:
+def match_impacts(t_sim, p_sim, t_exp_peaks, window: float, smooth: float = 0.0,
+                  max_gap: float = 0.0) -> list[dict]:
     """The simulated peak near each experimental impact time (SPHERIC Test 10 style comparison).
 
     Parameters
@@ -239,13 +248,17 @@ def match_impacts(t_sim, p_sim, t_exp_peaks, window: float, smooth: float = 0.0)
         Width of the search window centred on each experimental time, s.
     smooth : float, optional
         Width of a moving mean applied to `p_sim` first, s; 0 = none.
+    max_gap : float, optional
+        Dips below 10 % of the peak shorter than this (s) do not end the impulse's interval; 0 =
+        the first dip ends it.
 
     Returns
     -------
     list of dict
         One per experimental time: ``t_exp``; ``t_sim`` and ``peak``, the time (s) and value of
         the largest simulated pressure within ``window / 2`` of it; ``impulse``, the pressure
-        impulse around that peak where p exceeds 10 % of it (Pa s; 0 for a non-positive peak).
+        impulse around that peak where p exceeds 10 % of it, dips shorter than `max_gap` bridged
+        (Pa s; 0 for a non-positive peak).
         NaN entries where the window holds no sample.
     """
     t = np.asarray(t_sim, float)
@@ -258,7 +271,7 @@ def match_impacts(t_sim, p_sim, t_exp_peaks, window: float, smooth: float = 0.0)
             continue
         k = int(sel[np.argmax(p[sel])])
         rows.append({"t_exp": float(te), "t_sim": float(t[k]), "peak": float(p[k]),
-                     "impulse": _impulse(t, p, k, 0.1 * p[k]) if p[k] > 0 else 0.0})
+                     "impulse": _impulse(t, p, k, 0.1 * p[k], max_gap) if p[k] > 0 else 0.0})
     return rows
 
 

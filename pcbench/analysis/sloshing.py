@@ -7,7 +7,8 @@ The simulation is interpolated to the experiment's sample times, never the rever
 Constants: ``SPHERIC10_IMPACTS``, the nominal impact times of the stored SPHERIC Test 10 record
 (2.37, 4.07, 5.67 and 7.30 s); ``IMPACT_WINDOW`` = 0.6 s, the window around each nominal time
 in which a peak is sought; ``SPH_SMOOTH`` = 0.005 s, the moving mean applied to simulated
-pressure (acoustic noise of weakly compressible SPH).
+pressure (acoustic noise of weakly compressible SPH); ``IMPULSE_GAP`` = 0.012 s, the longest dip
+below 10 % of a peak that an impulse bridges.
 """
 from __future__ import annotations
 
@@ -21,6 +22,10 @@ SPHERIC10 = "sloshing_pressure_spheric10_sensor1"
 SPHERIC10_IMPACTS = (2.37, 4.07, 5.67, 7.30)   # nominal impact times of the stored record (s)
 IMPACT_WINDOW = 0.6                            # s around each nominal time to find a peak
 SPH_SMOOTH = 0.005                             # s: moving mean on simulated pressure (acoustic noise)
+# s: a dip below 10 % of a peak shorter than this does not end its impulse: the stored record is an
+# envelope of 5 ms windows whose ringing dips for one window (at 5.67 s and 7.30 s), which ended two
+# of its four impulses at the peak (0 Pa s)
+IMPULSE_GAP = 0.012
 
 
 def thesis_impacts(ts, period: float, column: str = "P", skip_cycles: int = 1, smooth: float = SPH_SMOOTH):
@@ -228,9 +233,10 @@ def spheric10_impacts(ts, column: str = "P1", smooth: float = SPH_SMOOTH) -> lis
     """
     te, pe = spheric10_experiment()
     t_end = float(ts.t.max())
-    exp_rows = match_impacts(te, pe, [t for t in SPHERIC10_IMPACTS if t + 0.3 <= t_end], IMPACT_WINDOW)
+    exp_rows = match_impacts(te, pe, [t for t in SPHERIC10_IMPACTS if t + 0.3 <= t_end], IMPACT_WINDOW,
+                             max_gap=IMPULSE_GAP)
     sim_rows = match_impacts(ts.t.to_numpy(), ts[column].to_numpy(), [r["t_sim"] for r in exp_rows],
-                             IMPACT_WINDOW, smooth=smooth)
+                             IMPACT_WINDOW, smooth=smooth, max_gap=IMPULSE_GAP)
     out = []
     for e, s in zip(exp_rows, sim_rows):
         out.append({"t_exp": e["t_sim"], "peak_exp": e["peak"], "impulse_exp": e["impulse"],
@@ -264,8 +270,8 @@ def spheric10_summary(rows: list[dict]) -> dict:
             "peak_rel_error": float(ps / pe - 1), "impulse_rel_error": float(is_ / ie - 1)}
 
 
-__all__ = ["density_error_after_start", "faltinsen_error", "forced_response_noise", "moving_mean", "spheric10_experiment",
-           "spheric10_impacts", "spheric10_summary", "thesis_impacts"]
+__all__ = ["density_error_after_start", "faltinsen_error", "forced_response_noise", "linear_sway_elevation", "moving_mean",
+           "spheric10_experiment", "spheric10_impacts", "spheric10_summary", "thesis_impacts"]
 
 
 def forced_response_noise(t, p, period: float, t_start: float, harmonics: int = 3) -> dict:
