@@ -224,7 +224,7 @@ FLUME_MACH_10 = {"dp": 0.04, "depth": 0.3, "flume_length": 3.0, "period": 1.5, "
 
 
 def test_low_dissipation_flume_at_mach_1_10_runs_only_with_the_density_forward_step_every_10th_step(tmp_path):
-    """Leapfrog is unstable for a diffusive term (Durran 2010, sec. 2.3): with density diffusion and
+    """Leapfrog is unstable for a diffusive term (Durran 2010, ch. 2): with density diffusion and
     no artificial viscosity the Verlet density's odd-even mode grows between forward steps. On a
     linear flume (h 0.3 m, dp 0.04, c0 = 10 sqrt(g h)) the set with the density's forward step on
     every 40th step stops at t = 0.66 s on a density error beyond 0.2 (measured); with the preset's

@@ -52,7 +52,7 @@ struct SPHParams {
   int verlet_reset_every = 40;     ///< Verlet: every M steps a forward step (thesis 2.7.1.2)
   /// Verlet: the density alone takes a forward step every M steps (0 = with the velocity, every
   /// verlet_reset_every). The leapfrog is unstable for a diffusive term (Durran 2010, Numerical
-  /// Methods for Fluid Dynamics, sec. 2.3): with density diffusion its odd-even density mode grows
+  /// Methods for Fluid Dynamics, ch. 2): with density diffusion its odd-even density mode grows
   /// between forward steps, which the velocity's leapfrog does not need.
   int verlet_density_reset_every = 0;
   Integrator integrator = Integrator::Verlet;

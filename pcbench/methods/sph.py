@@ -52,7 +52,7 @@ PARAMS = ParamSet([
     Param("verlet_reset_every", 40, "steps", "Verlet: forward step every M steps", kind=int, low=1, cpp=True),
     Param("verlet_density_reset_every", 0, "steps", "Verlet: the density alone takes a forward step every "
           "M steps; 0 = with the velocity (verlet_reset_every). The leapfrog is unstable for a diffusive "
-          "term (Durran 2010, sec. 2.3): with density diffusion (delta > 0) and no artificial viscosity "
+          "term (Durran 2010, ch. 2): with density diffusion (delta > 0) and no artificial viscosity "
           "its odd-even density mode can grow between forward steps", kind=int, low=0, cpp=True),
     Param("xsph_eps", 0.0, "-", "XSPH coefficient (eq 26); 0 compiles the term out", low=0.0, high=1.0, cpp=True),
     Param("delta", 0.0, "-", "density diffusion coefficient delta (formula: `diffusion`); 0 compiles "
