@@ -142,20 +142,16 @@ def moving_mean(t: np.ndarray, p: np.ndarray, window: float) -> np.ndarray:
 
 
 def _impulse(t, p, k, level, max_gap: float = 0.0):
-    """Integral of p dt over the interval around sample k where p exceeds `level`; dips below it
-    shorter than `max_gap` seconds (a ringing sensor, an envelope sampled in windows) are bridged
-    and integrated with their values."""
-    def reach(i, step):
-        edge = i
-        while 0 <= i + step < p.size:
-            j = i + step
-            while 0 <= j < p.size and p[j] <= level and abs(t[j] - t[edge]) < max_gap:
-                j += step
-            if not (0 <= j < p.size) or p[j] <= level:
-                break
-            edge = i = j
-        return edge
-    lo, hi = reach(k, -1), reach(k, 1)
+    """Integral of p dt over the interval around sample k where p exceeds `level`. Two samples
+    above it are joined across a dip (a ringing sensor, an envelope sampled in windows) when the
+    dip's last sample is less than `max_gap` seconds after the sample before it; the dip is
+    integrated with its values."""
+    above = np.flatnonzero(p > level)
+    joined = (np.diff(above) == 1) | (t[above[1:] - 1] - t[above[:-1]] < max_gap)
+    pos = int(np.searchsorted(above, k))            # p[k] > level: above[pos] == k
+    cuts = np.flatnonzero(~joined)                  # no join between above[c] and above[c + 1]
+    lo = above[cuts[cuts < pos][-1] + 1] if np.any(cuts < pos) else above[0]
+    hi = above[cuts[cuts >= pos][0]] if np.any(cuts >= pos) else above[-1]
     return float(np.trapezoid(p[lo:hi + 1], t[lo:hi + 1])) if hi > lo else 0.0
 
 
