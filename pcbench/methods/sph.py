@@ -12,10 +12,11 @@ from .walls import COLLISION_WALL, attach_case
 # Presets of pair terms (what `scheme=NAME` sets where the run does not): low_dissipation =
 # Fourtakas density diffusion, laminar viscosity of water in place of the artificial one, particle
 # shifting on every 4th step (at a quarter of its cost: on the standing wave it dissipates less
-# than shifting every step, on the dam-break front it reads the same), and the Verlet forward step
-# every 10th step instead of every 40th (without artificial viscosity the leapfrog's odd-even
-# density mode grows between forward steps: with 40, SPHERIC 10 at dp 0.006 stops at 1.35 s and a
-# flume at Mach 1/10 at 0.66 s, each on a density error beyond 0.2); riemann = the Riemann pair
+# than shifting every step, on the dam-break front it reads the same), and the density's Verlet
+# forward step on every 10th step (the velocity's stays on every 40th: without artificial viscosity
+# the leapfrog's odd-even density mode grows between forward steps; with every 40th, SPHERIC 10 at
+# dp 0.006 stops at 1.35 s and a flume at Mach 1/10 at 0.66 s, each on a density error beyond
+# 0.2); riemann = the Riemann pair
 # pressure (its own continuity flux, no delta term) with the laminar viscosity of water and particle
 # shifting, on the predictor-corrector integrator.
 SCHEMES = {
