@@ -32,6 +32,7 @@ pybind11_add_module(_core
   cpp/sph/wcsph_thesis.cpp
   cpp/sph/wcsph_modern.cpp
   cpp/mps/mps.cpp
+  cpp/mps/mps_eos.cpp
 )
 target_include_directories(_core PRIVATE cpp)
 target_link_libraries(_core PRIVATE OpenMP::OpenMP_CXX Eigen3::Eigen)

@@ -182,6 +182,8 @@ def resolve(case: str, method: str = "sph", **params) -> tuple:
             raise ParameterError("c0_factor", f"{values['c0_factor']:g} and c0 = {values['c0']:g} m/s are both set; "
                                  "allowed: one of them (c0_factor 0 keeps c0 as set)")
         values["c0"] = values["c0_factor"] * c.characteristic_velocity(values)
+    if values.get("pressure") == "eos" and not values["eos_c0"] > 0.0:   # weakly-compressible MPS:
+        values["eos_c0"] = values["eos_c0_factor"] * c.characteristic_velocity(values)  # c0 from the scene
     c.validate(values)
     m.validate_parameters(values)
     if values["snapshot_dt"] < values["output_dt"]:

@@ -24,6 +24,10 @@ void register_mps(py::module_& m) {
       .value("eq10", LaplacianModel::Eq10)
       .value("hl", LaplacianModel::HL);
 
+  py::enum_<MPSPressure>(m, "MPSPressure")
+      .value("ppe", MPSPressure::PPE)
+      .value("eos", MPSPressure::EOS);
+
   py::class_<MPSParams>(m, "MPSParams")
       .def(py::init<>())
       .def_readwrite("dp", &MPSParams::dp).def_readwrite("rho0", &MPSParams::rho0)
@@ -49,6 +53,11 @@ void register_mps(py::module_& m) {
       .def_readwrite("surface_extrapolation", &MPSParams::surface_extrapolation)
       .def_readwrite("dummy_hydrostatic", &MPSParams::dummy_hydrostatic)
       .def_readwrite("cfl", &MPSParams::cfl).def_readwrite("dt_max", &MPSParams::dt_max)
+      .def_readwrite("pressure", &MPSParams::pressure)
+      .def_readwrite("eos_c0", &MPSParams::eos_c0)
+      .def_readwrite("eos_delta", &MPSParams::eos_delta)
+      .def_readwrite("eos_alpha", &MPSParams::eos_alpha)
+      .def_readwrite("max_density_deviation", &MPSParams::max_density_deviation)
       .def_readwrite("collision_a", &MPSParams::collision_a)
       .def_readwrite("collision_b", &MPSParams::collision_b)
       .def_readwrite("domain", &MPSParams::domain);

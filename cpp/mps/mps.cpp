@@ -17,6 +17,10 @@ MPSBase::MPSBase(const MPSParams& p) : p_(p) {
   gx_ = p.gx; gy_ = p.gy;
   rho0_ = p.rho0;  // MPS keeps rho = rho0: no density check (max_density_deviation_ stays infinite)
   use_fluid_collisions(p.collision_a, p.collision_b);  // eq 35 between fluid particles
+  if (p.pressure == MPSPressure::EOS) {
+    if (!(p.eos_c0 > 0)) throw std::invalid_argument("MPS: pressure = eos needs eos_c0 > 0");
+    max_density_deviation_ = p.max_density_deviation;  // the density is a state of the eos scheme
+  }
 }
 
 void MPSBase::begin_advance() {
@@ -38,6 +42,7 @@ StepStatus MPSBase::take_step(double t_target) {
 }
 
 bool MPSBase::step(double t_target) {
+  if (p_.pressure == MPSPressure::EOS) return step_eos(t_target);
   {
     ScopedPhase ph(timers_, "neighbours");
     sort_keeping_pressure();  // the pressure follows its particle: it warm-starts the next solve

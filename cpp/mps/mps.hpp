@@ -22,6 +22,10 @@ enum class PPEDivergence { Eq9 = 0, HS = 1 };
 /// Laplacian of the PPE and the viscous term: `eq10` the thesis' eq 10; `hl` the higher-order
 /// Laplacian of Khayyer & Gotoh (2010), sum phi_ij (d2w/dr2 - (1/r) dw/dr) in 2D.
 enum class LaplacianModel { Eq10 = 0, HL = 1 };
+/// Where the pressure comes from: `ppe` the pressure Poisson equation (thesis 2.7.2, semi-implicit);
+/// `eos` the weakly-compressible MPS (Shakibaeinia & Jin 2010; EWC-MPS, Jandaghian & Shakibaeinia
+/// 2020): an explicit step with the density from continuity and P = c0^2 (rho - rho0).
+enum class MPSPressure { PPE = 0, EOS = 1 };
 
 struct MPSParams {
   double dp = 0.01;
@@ -85,6 +89,19 @@ struct MPSParams {
   bool dummy_hydrostatic = true;
   double cfl = 0.2;                ///< dt <= cfl dp / v_max
   double dt_max = 1e-3;
+  MPSPressure pressure = MPSPressure::PPE;
+  /// pressure = eos: speed of sound of P = c0^2 (rho - rho0) (m/s); the step is also held to
+  /// dt <= cfl dp / (c0 + v_max).
+  double eos_c0 = 0.0;
+  /// pressure = eos: density diffusion coefficient delta of D_i = delta h c0 lap(rho - rho_H)_i,
+  /// h = re_n / 2, the hydrostatic part rho_H subtracted pair by pair (Fourtakas et al. 2019, in the
+  /// MPS Laplacian of eq 10 on re_n; Jandaghian & Shakibaeinia 2020 eq 14 without the correction).
+  double eos_delta = 0.1;
+  /// pressure = eos: Monaghan's artificial viscosity (eq 24) as a pair pressure on approaching
+  /// pairs, rho0 alpha c0 h max(0, -u_ij . r_ij) / (r^2 + 0.01 h^2), h = re_n / 2; 0 = off.
+  double eos_alpha = 0.0;
+  /// pressure = eos: a fluid particle's density outside [1 - dev, 1 + dev] rho0 stops the run.
+  double max_density_deviation = 0.2;
   double collision_a = 0.97;       ///< fluid-fluid collision range a dp (eq 35); 0 = off
   double collision_b = 0.2;        ///< fluid-fluid restitution (eq 35)
   Box domain;

@@ -153,6 +153,15 @@ class MPSBase : public Solver {
   void pressure_update(double dt); // eq 8 with P_min, then x += u dt
   void shift_particles(double dt);  // particle shifting (MPSParams::shifting)
   void dynamic_stabilisation(double dt);  // MPSParams::ds_distance
+  // ---- weakly-compressible MPS (pressure = eos; mps_eos.cpp) ----
+  bool step_eos(double t_target);
+  double time_step_eos(double t_target) const;
+  void wall_pressure_eos();        // wall and dummy pressure from their fluid neighbours
+  void density_eos(double dt);     // continuity (eq 9) with density diffusion: rho^{k+1}, P
+  void acceleration_eos();         // eq 8 in the symmetric form, eq 10, g
+  void integrate_eos(double dt);   // u^{k+1}, then x^{k+1}
+  std::vector<double> ax_eos_, ay_eos_, drho_eos_;
+  double wall_power_eos_ = 0;      // moving walls' power on the fluid in the step's rates
   /// The pressure the velocity correction acts with: the stored PPE solution, or max(P, 0) with
   /// clip_negative_pressure (Koshizuka & Oka 1996). The store keeps the solution itself, so that
   /// outputs and their time means are not biased by cutting off the negative half of the noise.

@@ -16,7 +16,28 @@ from .. import _core
 from ..params import Param, ParameterError, ParamSet, fill_core_params
 from .walls import COLLISION_WALL, attach_case
 
+# Presets (what `scheme=NAME` sets where the run does not): standard = the parameters as they stand
+# (the thesis' semi-implicit MPS with this tree's defaults); weakly_compressible = the explicit
+# weakly-compressible MPS (pressure=eos) without the fluid-fluid collision model, the wall contact
+# guard at 0.8 dp (at the default 0.97 dp the guard took 9 % of a Buchner run-up's released energy
+# at dp 0.02, at 0.8 dp 0.5 %), and a number-density radius of 3.1 dp (at 2.1 dp, about 12
+# neighbours, the run-up lost 8.3 % before impact, at 3.1 dp 2.6 %) with the wall layers that cover it.
+SCHEMES = {
+    "standard": {},
+    "weakly_compressible": {"pressure": "eos", "fluid_collisions": False, "collision_a": 0.8,
+                            "re_n_factor": 3.1},
+}
+
+
+def _scheme_help() -> str:
+    return "; ".join(f"{name} = " + ", ".join(f"{k} {v}" for k, v in sets.items())
+                     for name, sets in SCHEMES.items() if sets)
+
+
 PARAMS = ParamSet([
+    Param("scheme", "standard", "-", "preset: standard = the parameters as they stand (the thesis' "
+          "semi-implicit MPS); " + _scheme_help() + ", and wall_layers to cover re_n, wherever the run "
+          "does not set them itself", kind=str, choices=tuple(SCHEMES)),
     Param("nu", 1e-6, "m^2/s", "kinematic viscosity (eq 27; water 1e-6)", low=0.0, high=10.0, cpp=True),
     Param("weight", "sextic", "-", "MPS weight function (eq 17 koshizuka, 18 gaussian, 19 sextic)",
           kind=str, choices=("sextic", "koshizuka", "gaussian")),
@@ -84,7 +105,23 @@ PARAMS = ParamSet([
           "wall condition of the projection method, and the walls' intermediate velocity carries gravity; "
           "outside: dummies are left out of the Laplacian (the thesis)",
           kind=str, choices=("outside", "hydrostatic")),
-    Param("cfl", 0.2, "-", "Courant number: dt <= cfl dp / v_max", low=0.0, high=1.0, low_open=True, cpp=True),
+    Param("pressure", "ppe", "-", "where the pressure comes from: ppe = the pressure Poisson equation "
+          "(thesis 2.7.2); eos = weakly-compressible MPS (Shakibaeinia & Jin 2010; Jandaghian & "
+          "Shakibaeinia 2020): density from continuity (eq 9) with a diffusive term, P = c0^2 (rho - rho0), "
+          "an explicit step bound by dt <= cfl dp / (c0 + v_max), momentum-conserving eq 8 with P_i + P_j",
+          kind=str, choices=("ppe", "eos"), cpp=True),
+    Param("eos_c0_factor", 10.0, "-", "pressure=eos: c0 = eos_c0_factor U, U the case's characteristic "
+          "velocity (as SPH's c0_factor): the Mach number is 1 / eos_c0_factor", low=1.0, high=200.0),
+    Param("eos_c0", 0.0, "m/s", "pressure=eos: speed of sound of P = c0^2 (rho - rho0); 0 = eos_c0_factor U "
+          "(what the run then records)", low=0.0, high=2000.0, cpp=True),
+    Param("eos_delta", 0.1, "-", "pressure=eos: density diffusion delta of delta h c0 lap(rho - rho_H), "
+          "h = re_n / 2, hydrostatic part removed (Fourtakas et al. 2019 in MPS form); 0 = off",
+          low=0.0, high=1.0, cpp=True),
+    Param("eos_alpha", 0.0, "-", "pressure=eos: Monaghan's artificial viscosity (eq 24) as a pair pressure "
+          "on approaching pairs, rho0 alpha c0 h max(0, -u_ij . r_ij) / (r^2 + 0.01 h^2), h = re_n / 2; "
+          "0 = off", low=0.0, high=1.0, cpp=True),
+    Param("cfl", 0.2, "-", "Courant number: dt <= cfl dp / v_max (pressure=eos: cfl dp / (c0 + v_max))",
+          low=0.0, high=1.0, low_open=True, cpp=True),
     Param("dt_max", 1e-3, "s", "largest time step", low=0.0, low_open=True, high=1.0, cpp=True),
     Param("collision_a", 0.97, "dp", "collision range a dp (eq 35; Lee et al. via the thesis: 0.97); "
           "fluid-fluid, and walls whose group sets none; 0 = off", low=0.0, high=1.5, cpp=True),
@@ -94,6 +131,18 @@ PARAMS = ParamSet([
     Param("wall", "mps", "-", "wall treatment: wall particles in the PPE, dummy layers behind them (dummy_pressure)",
           kind=str, choices=("mps",)),
 ])
+
+
+def apply_scheme(values: dict, given: dict) -> None:
+    """Fill the `scheme` preset into resolved `values`, except the parameters in `given` (what the
+    run set explicitly); the wall layers grow to cover the preset's number-density radius. Runs in
+    runner.resolve before every other check."""
+    preset = SCHEMES[values["scheme"]]
+    for name, value in preset.items():
+        if name not in given:
+            values[name] = value
+    if "re_n_factor" in preset and "wall_layers" not in given and values.get("wall_layers") is not None:
+        values["wall_layers"] = max(values["wall_layers"], int(np.ceil(values["re_n_factor"] + 0.5 - 1e-9)))
 
 
 def validate_parameters(values: dict) -> None:
@@ -123,5 +172,11 @@ def build_solver(values: dict, geom) -> "_core.Solver":
     p.dummy_hydrostatic = values["dummy_pressure"] == "hydrostatic"
     p.preconditioner = getattr(_core.PPEPreconditioner, values["ppe_preconditioner"])
     p.domain = _core.Box(*geom.domain)
+    rho = np.full(len(geom.x), values["rho0"])
+    if values["pressure"] == "eos":
+        p.max_density_deviation = values["max_density_deviation"]
+        fl = geom.kind == 0   # hydrostatic start, the linear state law: rho = rho0 (1 + g depth / c0^2)
+        depth = np.clip(geom.surface_y[fl] - geom.y[fl], 0.0, None)
+        rho[fl] = values["rho0"] * (1.0 + values["g"] * depth / values["eos_c0"] ** 2)
     solver = _core.make_mps(p, values["weight"])
-    return attach_case(solver, values, geom, np.full(len(geom.x), values["rho0"]))
+    return attach_case(solver, values, geom, rho)
