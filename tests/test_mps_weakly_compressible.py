@@ -1,0 +1,66 @@
+"""Weakly-compressible MPS (`scheme=weakly_compressible`: pressure=eos, no fluid-fluid collision
+model): the preset's parameters, and the Buchner run-up's energy and wall load against the
+semi-implicit scheme's (the still tank's 20 s are in test_still_water.py, model mps-wc).
+
+Measured at this commit (dp 0.02, one thread, Buchner to tstar 5.2, jets rarefied below -0.5
+removed up to 0.5 % of the fluid): the run-up loses 2.66 % of the released potential energy
+before the front meets the wall (the wall contact guard 0.20 %, the scheme 2.56 %); the standard
+scheme loses 21.5 % (the collision model 16.2 %), SPH-Adami 3.7 %. The wall load over
+tstar [3, 5] reads 1.24 of the control volume's momentum balance at dp 0.02 (1.03 at dp 0.01)."""
+import numpy as np
+import pytest
+
+from conftest import BUCHNER_PARTS_OUT_MAX, BUCHNER_T_END, require_ok, run_case
+from pcbench.analysis.momentum import runup_summary
+from pcbench.runner import resolve
+
+LOSS_BOUND = 0.05            # the issue's bound on the run-up's loss before impact
+LOSS_MEASURED = 0.0266
+SCHEME_LOSS_MEASURED = 0.0256
+MARGIN = 1.5
+
+
+def test_weakly_compressible_preset_sets_eos_pressure_c0_from_the_scene_and_wall_layers_covering_re_n():
+    _, _, v = resolve("hydrostatic", "mps", scheme="weakly_compressible", depth=0.25)
+    assert v["pressure"] == "eos" and v["fluid_collisions"] is False
+    assert v["eos_c0"] == pytest.approx(10.0 * np.sqrt(v["g"] * 0.25))  # Mach 1/10 of sqrt(g h)
+    assert v["wall_layers"] >= int(np.ceil(v["re_n_factor"] + 0.5))
+    _, _, given = resolve("hydrostatic", "mps", scheme="weakly_compressible", eos_c0=40.0, re_n_factor=2.1)
+    assert given["eos_c0"] == 40.0 and given["re_n_factor"] == 2.1    # what the run sets is kept
+    _, _, std = resolve("hydrostatic", "mps")
+    assert std["pressure"] == "ppe" and std["fluid_collisions"] is True  # the standard scheme unchanged
+
+
+@pytest.fixture(scope="module")
+def buchner_wc(tmp_path_factory):
+    return require_ok(run_case("buchner", tmp_path_factory.mktemp("bu-wc"), "mps", dp=0.02, t_end=BUCHNER_T_END,
+                               scheme="weakly_compressible", max_density_deviation=0.5,
+                               parts_out_max=BUCHNER_PARTS_OUT_MAX, snapshot_dt=1.0))
+
+
+def _runup_shares(r):
+    ts, v = r.timeseries, r.manifest["parameters"]
+    T = np.sqrt(v["column_height"] / v["g"])
+    s = runup_summary(ts, v, 3.0 * T, 5.0 * T)
+    row = ts.iloc[int(np.argmax(ts["front_x"].to_numpy() >= v["tank_length"] - 1e-9))]
+    released = ts["potential_energy"].iloc[0] - row["potential_energy"]
+    out = {"loss": s["energy_loss"], "guard": -row["energy_collision"] / released,
+           "scheme": row["energy_scheme_loss"] / released, "load_ratio": s["ratio_load"]}
+    print(f"\nweakly-compressible MPS, Buchner dp 0.02: lost {out['loss']:.2%} before impact (wall guard "
+          f"{out['guard']:.2%}, scheme {out['scheme']:.2%}); wall load / momentum balance {out['load_ratio']:.3f}")
+    return out
+
+
+@pytest.mark.acceptance
+def test_weakly_compressible_mps_buchner_loses_under_5pct_of_the_released_energy_before_impact(buchner_wc):
+    assert _runup_shares(buchner_wc)["loss"] < LOSS_BOUND
+
+
+@pytest.mark.acceptance
+def test_weakly_compressible_mps_buchner_loss_within_1p5x_of_its_measured_and_no_fluid_collisions(buchner_wc):
+    """The gate at the measured loss; the fluid-fluid collision model is off, so the wall guard is
+    the only collision sink, and it takes under 1 % of the released energy."""
+    s = _runup_shares(buchner_wc)
+    assert s["loss"] <= MARGIN * LOSS_MEASURED
+    assert s["scheme"] <= MARGIN * SCHEME_LOSS_MEASURED
+    assert s["guard"] < 0.01
