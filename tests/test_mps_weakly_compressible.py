@@ -5,8 +5,11 @@ semi-implicit scheme's (the still tank's 20 s are in test_still_water.py, model 
 Measured at this commit (dp 0.02, one thread, Buchner to tstar 5.2, jets rarefied below -0.5
 removed up to 0.5 % of the fluid): the run-up loses 2.66 % of the released potential energy
 before the front meets the wall (the wall contact guard 0.20 %, the scheme 2.56 %); the standard
-scheme loses 21.5 % (the collision model 16.2 %), SPH-Adami 3.7 %. The wall load over
-tstar [3, 5] reads 1.24 of the control volume's momentum balance at dp 0.02 (1.03 at dp 0.01)."""
+scheme loses 21.5 % (the collision model 16.2 %), SPH-Adami 3.7 %. Its pair terms balance pair by
+pair, so the wall load is read from the fluid's pair forces on the wall particles (as SPH's force
+sensor): over tstar [3, 5] it reads 838 N/m, 0.936 of the control volume's momentum balance. At
+dp 0.01 (2 min on 2 threads, not in the suite): 1.88 % lost, 862 N/m, 0.976 of its balance and 0.964
+of SPH-Adami's 894 N/m."""
 import numpy as np
 import pytest
 
@@ -16,6 +19,8 @@ from pcbench.runner import resolve
 
 LOSS_BOUND = 0.05            # the issue's bound on the run-up's loss before impact
 LOSS_MEASURED = 0.0266
+LOAD_RATIO_MEASURED = 0.936
+LOAD_TOL = 0.10              # the issue's: within 10 % of the run's own momentum balance
 SCHEME_LOSS_MEASURED = 0.0256
 MARGIN = 1.5
 
@@ -64,3 +69,13 @@ def test_weakly_compressible_mps_buchner_loss_within_1p5x_of_its_measured_and_no
     assert s["loss"] <= MARGIN * LOSS_MEASURED
     assert s["scheme"] <= MARGIN * SCHEME_LOSS_MEASURED
     assert s["guard"] < 0.01
+
+
+@pytest.mark.acceptance
+def test_weakly_compressible_mps_buchner_wall_load_within_10pct_of_its_momentum_balance(buchner_wc):
+    assert abs(_runup_shares(buchner_wc)["load_ratio"] - 1.0) <= LOAD_TOL
+
+
+@pytest.mark.acceptance
+def test_weakly_compressible_mps_buchner_wall_load_within_1p5x_of_its_measured_distance_from_the_balance(buchner_wc):
+    assert abs(_runup_shares(buchner_wc)["load_ratio"] - 1.0) <= MARGIN * abs(LOAD_RATIO_MEASURED - 1.0)

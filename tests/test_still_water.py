@@ -29,7 +29,8 @@ Measured (dp 0.025, 20 s, this commit):
   With the thesis' wall and surface (dummies outside the PPE, P = 0 at surface centres) P reads
   -6.7 % and the kinetic energy 5.6e-5 over the last 5 s.
 - MPS, scheme=weakly_compressible (explicit, no pressure solve, no fluid-fluid collision model):
-  kinetic energy 2.4e-5 M g h over 5-10 s, decaying to 1.9e-7 over the last 5 s; P +0.72 % of
+  kinetic energy 2.4e-5 M g h over 5-10 s, decaying to 1.9e-7 over the last 5 s; its pair terms
+  balance pair by pair, so its load is read by the force sensor as SPH's: F -0.67 %, P +0.72 % of
   rho g h; the column settles by 0.24 % of its potential energy.
 """
 import numpy as np
@@ -42,7 +43,7 @@ SPH_PROBES = "P:0.25,0@wall;F:0.25,0@force"
 MODELS = {"sph-dbc": ("sph", {"wall": "dbc", "probes": SPH_PROBES}),
           "sph-adami": ("sph", {"wall": "adami", "probes": SPH_PROBES}),
           "mps": ("mps", {"probes": "P:0.25,0@wall"}),
-          "mps-wc": ("mps", {"scheme": "weakly_compressible", "probes": "P:0.25,0@wall"})}
+          "mps-wc": ("mps", {"scheme": "weakly_compressible", "probes": SPH_PROBES})}
 KE_GROWTH = 2.0
 KE_BOUND = 1e-5     # x M g h
 P_TOL = 0.01
@@ -51,7 +52,7 @@ P_TOL = 0.01
 MEASURED = {"sph-dbc": {"ke": 4.99e-19, "load": 3.58e-4},
             "sph-adami": {"ke": 2.85e-25, "load": 4.58e-4},
             "mps": {"ke": 1.05e-4, "load": -0.02198},
-            "mps-wc": {"ke": 1.89e-7, "load": 0.0072}}
+            "mps-wc": {"ke": 1.89e-7, "load": -0.00665}}
 MARGIN = 1.5
 
 MPS_NOISY = ("measured at dp 0.025: MPS completes 20 s without a wall crossing, but its kinetic energy "

@@ -523,6 +523,18 @@ std::vector<double> MPSBase::interpolate_pressure(const std::vector<double>& px,
 }
 
 std::map<std::string, double> MPSBase::step_diagnostics() const {
+  if (p_.pressure == MPSPressure::EOS) {
+    // elastic energy of the linear state law, sum m c0^2 (rho/rho0 - 1)^2 / 2 (J/m): the part of the
+    // total energy that compression stores, which kinetic plus potential energy leave out
+    double e = 0;
+    const double c2 = p_.eos_c0 * p_.eos_c0;
+    for (std::size_t i = 0; i < s_.size(); ++i)
+      if (s_.kind[i] == FLUID) { const double d = s_.rho[i] / p_.rho0 - 1.0; e += 0.5 * s_.mass[i] * c2 * d * d; }
+    return {{"surface_particles", last_surface_fluid_},
+            {"number_density_error_max", last_n_error_},
+            {"elastic_energy", e},
+            {"collisions", static_cast<double>(collision_count() - collisions_at_interval_start_)}};
+  }
   return {{"ppe_iterations", last_iters_},
           {"ppe_residual", last_resid_},
           {"ppe_iterations_max", interval_iters_max_},

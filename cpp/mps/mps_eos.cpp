@@ -64,9 +64,9 @@ double MPSBase::time_step_eos(double t_target) const {
 }
 
 // Wall and dummy pressure from the fluid within re_n (Adami et al. 2012 eq 27 with the MPS
-// weight): P_w = sum_f w_wf (P_f + rho_f (g - a_w) . (r_w - r_f)) / sum_f w_wf, held at 0 or above
-// (a wall does not pull: a wall particle above a lone fluid particle read the negative hydrostatic
-// difference and drew it up the wall and out of a closed tank); 0 without fluid neighbours. Dummy
+// weight): P_w = sum_f w_wf (P_f + rho_f (g - a_w) . (r_w - r_f)) / sum_f w_wf; 0 without fluid
+// neighbours. The gradient takes max(P_w, 0) (a wall does not pull); the stored P_w, which the
+// outputs read, is not clipped, so that a time mean over its noise is not biased upwards. Dummy
 // rows of the neighbour list are empty, so the cells are searched here.
 void MPSBase::wall_pressure_eos() {
   const std::size_t n = s_.size();
@@ -86,7 +86,7 @@ void MPSBase::wall_pressure_eos() {
       sw += w;
       sp += w * (s_.p[j] + s_.rho[j] * (gx * dx + gy * dy));
     });
-    s_.p[i] = sw > 0 ? std::max(0.0, sp / sw) : 0.0;
+    s_.p[i] = sw > 0 ? sp / sw : 0.0;
   }
 }
 
@@ -129,7 +129,7 @@ void MPSBase::density_eos(double dt) {
 }
 
 // Acceleration of every fluid particle, at the start-of-step positions and velocities and the
-// pressure of the new density:
+// pressure of the new density (a wall or dummy neighbour's clipped at 0):
 //   du_i/dt = -(1/rho_i) (d/n0) sum_j (P_i + P_j + Q_ij) w_ij r_ij / r^2 + nu <lap u>_i + g
 // eq 8 in the symmetric form, which conserves momentum pair by pair, and eq 10 on re_lap. Q_ij is
 // Monaghan's artificial viscosity (eq 24) as a pair pressure, acting on approaching pairs only:
@@ -154,7 +154,7 @@ void MPSBase::acceleration_eos() {
     for (std::int64_t k = nb_.n_start[i]; k < nb_.n_start[i + 1]; ++k) {
       const std::size_t j = nb_.n_j[k];
       const double ex = nb_.n_ex[k], ey = nb_.n_ey[k];
-      double pij = pi + s_.p[j];
+      double pij = pi + (s_.kind[j] == FLUID ? s_.p[j] : std::max(0.0, s_.p[j]));  // walls push only
       if (q_on) {
         const double dx = s_.x[j] - s_.x[i], dy = s_.y[j] - s_.y[i];
         const double ur = (s_.vx[j] - uxi) * dx + (s_.vy[j] - uyi) * dy;
@@ -191,6 +191,43 @@ void MPSBase::integrate_eos(double dt) {
     s_.y[i] += dt * s_.vy[i];
   }
   wall_work_ += dt * wall_power_eos_;
+}
+
+// F_w = sum_fluid j m_j (d/n0) (P_j + max(P_w, 0) + Q_jw) w r_jw / r^2 / rho_j, r_jw = x_w - x_j: minus
+// the pair term that acceleration_eos gives fluid j from wall particle w, at the current state
+// (the pressure recomputed from the density, the walls' from the fluid, as the next step would).
+std::pair<std::vector<double>, std::vector<double>> MPSBase::wall_pair_forces() {
+  if (p_.pressure != MPSPressure::EOS) return Solver::wall_pair_forces();
+  sort_keeping_pressure();
+  const std::size_t n = s_.size();
+  const double c2 = p_.eos_c0 * p_.eos_c0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (s_.kind[i] == FLUID) s_.p[i] = c2 * (s_.rho[i] - p_.rho0);
+  wall_pressure_eos();
+  std::vector<double> fx(n, 0.0), fy(n, 0.0);
+  const double cg = gradient_constant(), rn2 = p_.re_n * p_.re_n;
+  const double h = 0.5 * p_.re_n, c_q = p_.rho0 * p_.eos_alpha * p_.eos_c0 * h, eps = 0.01 * h * h;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s_.kind[i] == FLUID) continue;
+    const double xi = s_.x[i], yi = s_.y[i], pw = std::max(0.0, s_.p[i]);
+    double sx = 0, sy = 0;
+    cells_.for_each_candidate(xi, yi, [&](std::size_t j) {
+      if (s_.kind[j] != FLUID) return;
+      const double dx = xi - s_.x[j], dy = yi - s_.y[j], r2 = dx * dx + dy * dy;
+      if (r2 >= rn2 || !(r2 > 0)) return;
+      double pjw = s_.p[j] + pw;
+      const double ur = (s_.vx[i] - s_.vx[j]) * dx + (s_.vy[i] - s_.vy[j]) * dy;
+      if (c_q > 0 && ur < 0) pjw -= c_q * ur / (r2 + eps);
+      const double f = s_.mass[j] * cg * pjw * weight_n(std::sqrt(r2)) / (r2 * s_.rho[j]);
+      sx += f * dx;
+      sy += f * dy;
+    });
+    fx[i] = sx;
+    fy[i] = sy;
+  }
+  return {fx, fy};
 }
 
 }  // namespace pcbench

@@ -113,6 +113,11 @@ class MPSBase : public Solver {
   std::vector<double> interpolate_pressure(const std::vector<double>& px,
                                            const std::vector<double>& py) override;
   std::map<std::string, double> step_diagnostics() const override;
+  /// pressure = eos only: the fluid's force on each wall and dummy particle through the pair terms
+  /// of acceleration_eos (pressure and artificial viscosity, equal and opposite on the pair), the
+  /// wall load (mps_eos.cpp). The semi-implicit scheme's eq 8 with P_min is not pairwise balanced.
+  std::pair<std::vector<double>, std::vector<double>> wall_pair_forces() override;
+  bool has_wall_pair_forces() const override { return p_.pressure == MPSPressure::EOS; }
 
  protected:
   StepStatus take_step(double t_target) override;
