@@ -41,12 +41,16 @@ def test_free_patch_conserves_momentum(integrator, options):
 # The dam break run to t = 3 s (dp 0.02, no water leaves the tank): E = KE + PE may only fall (the
 # scheme's and the viscosity's dissipation). The largest rise of E above its running minimum, as a
 # share of the potential energy released by t_end, measured at this commit (1 thread):
-# SPH-DBC 0.072 %, MPS 0.037 %, MPS without fluid collisions under dynamic stabilisation 0.096 %;
+# SPH-DBC 0.072 %, MPS 0.037 %, MPS without fluid collisions under dynamic stabilisation 0.096 %,
+# weakly-compressible MPS 0.27 % (its E includes the elastic energy sum m c0^2 (rho/rho0 - 1)^2 / 2;
+# with its free-surface density floored at rho0 but not capped at rho0 (1 + g re_n / c0^2) it read
+# 3.8 %: a lone splash particle kept its compression and shot out of the tank);
 # SPH-Adami with the collision model (0.8, 0.2) 183 %: its kinetic energy spikes to 97 J at
 # t = 0.995 s between rows of 28 J (a particle shot out at about 19 m/s as the run-up falls back).
 ENERGY_RISE_TOL = 0.005
 ENERGY_MODELS = {"sph-dbc": ("sph", {}), "mps": ("mps", {}),
                  "mps-ds": ("mps", {"fluid_collisions": False, "ds_distance": 0.95, "relaxation": 0.03}),
+                 "mps-wc": ("mps", {"scheme": "weakly_compressible", "threads": 2}),
                  "sph-adami": ("sph", {"wall": "adami", "collision_a": 0.8, "collision_b": 0.2})}
 SPH_ADAMI_RISE_MEASURED = 1.832
 
@@ -70,6 +74,8 @@ def _energy_rise(tmp_path, model):
     r = require_ok(run_case("dambreak", tmp_path / model, method, dp=0.02, t_end=3.0, output_dt=0.005, **sets))
     ts = r.timeseries
     e = (ts.kinetic_energy + ts.potential_energy).to_numpy()
+    if "elastic_energy" in ts:  # a weakly-compressible MPS run: compression stores energy too
+        e = e + ts.elastic_energy.to_numpy()
     released = float(ts.potential_energy.iloc[0] - ts.potential_energy.iloc[-1])
     rise = float(np.max(e - np.minimum.accumulate(e))) / released
     print(f"{model}: mechanical energy rises at most {100 * rise:.3f} % of the released {released:.2f} J; "
@@ -79,7 +85,7 @@ def _energy_rise(tmp_path, model):
 
 @pytest.mark.acceptance
 @pytest.mark.parametrize("model", [
-    "sph-dbc", "mps", "mps-ds",
+    "sph-dbc", "mps", "mps-ds", "mps-wc",
     pytest.param("sph-adami", marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
         "measured: SPH-Adami with the collision model gains 183 % of the released energy for one output "
         "row at t = 0.995 s (kinetic energy 97 J between rows of 28 J)")))])

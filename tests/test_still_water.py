@@ -43,7 +43,7 @@ SPH_PROBES = "P:0.25,0@wall;F:0.25,0@force"
 MODELS = {"sph-dbc": ("sph", {"wall": "dbc", "probes": SPH_PROBES}),
           "sph-adami": ("sph", {"wall": "adami", "probes": SPH_PROBES}),
           "mps": ("mps", {"probes": "P:0.25,0@wall"}),
-          "mps-wc": ("mps", {"scheme": "weakly_compressible", "probes": SPH_PROBES})}
+          "mps-wc": ("mps", {"scheme": "weakly_compressible", "probes": SPH_PROBES, "threads": 2})}
 KE_GROWTH = 2.0
 KE_BOUND = 1e-5     # x M g h
 P_TOL = 0.01

@@ -106,6 +106,7 @@ void MPSBase::density_eos(double dt) {
   const double c_diff = p_.eos_delta * 0.5 * p_.re_n * p_.eos_c0 * mps::laplacian_constant(lat_n_, 1.0);
   const double rho0 = p_.rho0, c2 = p_.eos_c0 * p_.eos_c0;
   const double hgx = rho0 * p_.gx / c2, hgy = rho0 * p_.gy / c2;
+  const double rho_surface_max = rho0 * (1.0 + std::hypot(p_.gx, p_.gy) * p_.re_n / c2);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (s_.kind[i] != FLUID) continue;
@@ -123,7 +124,7 @@ void MPSBase::density_eos(double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     if (s_.kind[i] != FLUID) continue;
     s_.rho[i] += dt * drho_eos_[i];
-    if (surface_[i] && s_.rho[i] < rho0) s_.rho[i] = rho0;
+    if (surface_[i]) s_.rho[i] = std::min(std::max(s_.rho[i], rho0), rho_surface_max);
     s_.p[i] = c2 * (s_.rho[i] - rho0);  // linear equation of state
   }
 }
