@@ -100,7 +100,7 @@ def runtime_error(results: Path, report: Path) -> Section | None:
         fig, ax = plt.subplots(figsize=(7.0, 4.6))
         for method, scheme in sorted({(p["method"], p["scheme"]) for p in pts}):
             # one line per method and scheme of pair terms (SPH: thesis, low_dissipation)
-            name = method.upper() + (f" {scheme}" if scheme not in ("", "thesis") else "")
+            name = method.upper() + (f" {scheme}" if scheme not in ("", "thesis", "standard") else "")
             mine = [p for p in pts if p["method"] == method and p["scheme"] == scheme and p["status"] == "completed"]
             cost = [p["wall_seconds"] for p in mine]
             err = [float(p["metrics"].get(metric, math.nan)) for p in mine]

@@ -65,7 +65,10 @@ def _label(r) -> str:
     v = r.manifest["parameters"]
     if r.manifest["method"] == "mps":
         cfl, default = v.get("cfl"), MPS_PARAMS["cfl"].default
-        return "MPS" if cfl in (None, default) else f"MPS cfl {cfl:g}"
+        lab = "MPS" if cfl in (None, default) else f"MPS cfl {cfl:g}"
+        if v.get("scheme", "standard") != "standard":  # a preset beside the standard scheme (methods/mps.py)
+            lab += f" [{v['scheme']}]"
+        return lab
     lab = f"{r.manifest['method'].upper()}-{v.get('wall', '').upper()}"
     if v.get("collision_a", 0) > 0:
         lab += f" coll({v['collision_a']:g},{v['collision_b']:g})"
@@ -475,7 +478,7 @@ def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> Non
         if r.timeseries["t"].iloc[-1] < 5.0 * T:
             continue
         m = runup_summary(r.timeseries, v, 3.0 * T, 5.0 * T)
-        if v.get("scheme", "thesis") == "thesis":  # the methods' comparison below: the thesis' schemes
+        if v.get("scheme", "thesis") in ("thesis", "standard"):  # the methods' comparison below: the thesis' schemes
             by_dp.setdefault(v["dp"], {})[_label(r)] = m["wall_load"]
         pair = f"{m['wall_force_sensor']:.0f}" if np.isfinite(m["wall_force_sensor"]) else "-"
         rows.append([_label(r), f"{v['dp']:g}", f"{m['wall_force_pressure']:.0f}", pair, f"{m['wall_force_collision']:.0f}",

@@ -131,30 +131,38 @@ studies:
     # every study's grid: three halvings of dp, c0 for SPH at Mach 1/10 to 1/40 of the case's scale
     # beside the case's own setting (the thesis'), both SPH walls, SPH's schemes of pair terms (one
     # line each in the report), MPS's time step (mps.cfl, or mps.dt_max where the flow is slow and
-    # dt_max sets the step); sized for the SLURM profile
+    # dt_max sets the step), MPS's schemes (standard, weakly_compressible); sized for the SLURM profile
     set: {vtk: false}
     grids:
       dambreak: {case: dambreak, methods: [sph, mps], dp: [0.015, 0.0075, 0.00375, 0.001875],
                  grid: {c0_factor: [10, 20, 40], wall: [dbc, adami], scheme: [thesis, low_dissipation, riemann],
-                        mps.cfl: [0.1, 0.4]}}
+                        mps.cfl: [0.1, 0.4],
+                        mps.scheme: [standard, weakly_compressible]}}
       hydrostatic: {case: hydrostatic, methods: [sph, mps], dp: [0.04, 0.02, 0.01],
-                    grid: {c0_factor: [10, 20, 40], wall: [dbc, adami], mps.dt_max: [0.0005, 0.002]}}
+                    grid: {c0_factor: [10, 20, 40], wall: [dbc, adami], mps.dt_max: [0.0005, 0.002],
+                        mps.scheme: [standard, weakly_compressible]}}
       buchner: {case: buchner, methods: [sph, mps], dp: [0.04, 0.02, 0.01],
                 set: {max_density_deviation: 0.5, parts_out_max: 0.005},
-                grid: {c0_factor: [10, 20, 40], wall: [dbc, adami], mps.cfl: [0.1, 0.4]}}
+                grid: {c0_factor: [10, 20, 40], wall: [dbc, adami], mps.cfl: [0.1, 0.4],
+                        mps.scheme: [standard, weakly_compressible]}}
       sloshing: {case: sloshing, methods: [sph, mps], dp: [0.01, 0.005, 0.0025],
-                 grid: {c0_factor: [10, 20, 46], scheme: [thesis, low_dissipation, riemann], mps.cfl: [0.1, 0.4]}}
+                 grid: {c0_factor: [10, 20, 46], scheme: [thesis, low_dissipation, riemann], mps.cfl: [0.1, 0.4],
+                        mps.scheme: [standard, weakly_compressible]}}
       faltinsen: {case: sloshing_faltinsen, methods: [sph, mps], dp: [0.04, 0.02, 0.01],
-                  grid: {c0_factor: [10, 20, 40], scheme: [thesis, low_dissipation, riemann], mps.cfl: [0.1, 0.4]}}
+                  grid: {c0_factor: [10, 20, 40], scheme: [thesis, low_dissipation, riemann], mps.cfl: [0.1, 0.4],
+                        mps.scheme: [standard, weakly_compressible]}}
       spheric10: {case: sloshing_spheric10, methods: [sph, mps], dp: [0.012, 0.006, 0.003],
-                  grid: {c0_factor: [10, 20, 40], mps.cfl: [0.1, 0.4]}}
+                  grid: {c0_factor: [10, 20, 40], mps.cfl: [0.1, 0.4],
+                        mps.scheme: [standard, weakly_compressible]}}
       standing_wave: {case: standing_wave, methods: [sph, mps], dp: [0.02, 0.01, 0.005],
                       grid: {scheme: [thesis, low_dissipation, riemann], c0_factor: [10, 20, 40],
-                             mps.dt_max: [0.0005, 0.002]}}
+                             mps.dt_max: [0.0005, 0.002],
+                        mps.scheme: [standard, weakly_compressible]}}
       flume: {case: wavemaker, methods: [sph, mps], dp: [0.04, 0.02, 0.01],
               set: {depth: 0.3, flume_length: 3.0, period: 1.5, wave_height: 0.03, ramp_periods: 1,
                     end: damping, t_end: 10.0, probes: "G1:1.2,0.3@eta"},
-              grid: {c0_factor: [5, 10, 20], scheme: [thesis, low_dissipation, riemann], mps.cfl: [0.1, 0.4]}}
+              grid: {c0_factor: [5, 10, 20], scheme: [thesis, low_dissipation, riemann], mps.cfl: [0.1, 0.4],
+                        mps.scheme: [standard, weakly_compressible]}}
   stability:
     # stress maps (pcbench stress): each grid point run and classified stable / degraded / unstable
     set: {vtk: false}
