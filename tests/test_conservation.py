@@ -42,7 +42,7 @@ def test_free_patch_conserves_momentum(integrator, options):
 # scheme's and the viscosity's dissipation). The largest rise of E above its running minimum, as a
 # share of the potential energy released by t_end, measured at this commit (1 thread):
 # SPH-DBC 0.072 %, MPS 0.037 %, MPS without fluid collisions under dynamic stabilisation 0.096 %,
-# weakly-compressible MPS 0.27 % (its E includes the elastic energy sum m c0^2 (rho/rho0 - 1)^2 / 2;
+# weakly-compressible MPS 0.20 % (its E includes the elastic energy sum m c0^2 (rho/rho0 - 1)^2 / 2;
 # with its free-surface density floored at rho0 but not capped at rho0 (1 + g re_n / c0^2) it read
 # 3.8 %: a lone splash particle kept its compression and shot out of the tank);
 # SPH-Adami with the collision model (0.8, 0.2) 183 %: its kinetic energy spikes to 97 J at

@@ -3,11 +3,11 @@ model): the preset's parameters, and the Buchner run-up's energy and wall load a
 semi-implicit scheme's (the still tank's 20 s are in test_still_water.py, model mps-wc).
 
 Measured at this commit (dp 0.02, one thread, Buchner to tstar 5.2, jets rarefied below -0.5
-removed up to 0.5 % of the fluid): the run-up loses 3.67 % of the released potential energy
-before the front meets the wall (the wall contact guard 1.46 %, the scheme 2.65 %); the standard
+removed up to 0.5 % of the fluid): the run-up loses 3.93 % of the released potential energy
+before the front meets the wall (the wall contact guard 0.94 %, the scheme 3.34 %); the standard
 scheme loses 21.5 % (the collision model 16.2 %), SPH-Adami 3.7 %. Its pair terms balance pair by
 pair, so the wall load is read from the fluid's pair forces on the wall particles (as SPH's force
-sensor): over tstar [3, 5] it reads 0.963 of the control volume's momentum balance."""
+sensor): over tstar [3, 5] it reads 0.961 of the control volume's momentum balance."""
 import numpy as np
 import pytest
 
@@ -17,18 +17,18 @@ from pcbench.analysis.momentum import runup_summary
 from pcbench.runner import resolve
 
 LOSS_BOUND = 0.05            # the issue's bound on the run-up's loss before impact
-LOSS_MEASURED = 0.0367
-LOAD_RATIO_MEASURED = 0.963
+LOSS_MEASURED = 0.0393
+LOAD_RATIO_MEASURED = 0.961
 LOAD_TOL = 0.10              # the issue's: within 10 % of the run's own momentum balance
-SCHEME_LOSS_MEASURED = 0.0265
-GUARD_MEASURED = 0.0146
+SCHEME_LOSS_MEASURED = 0.0334
+GUARD_MEASURED = 0.0094
 MARGIN = 1.5
 
 
 def test_weakly_compressible_preset_sets_eos_pressure_c0_from_the_scene_and_wall_layers_covering_re_n():
     _, _, v = resolve("hydrostatic", "mps", scheme="weakly_compressible", depth=0.25)
     assert v["pressure"] == "eos" and v["fluid_collisions"] is False
-    assert v["eos_c0"] == pytest.approx(10.0 * np.sqrt(v["g"] * 0.25))  # Mach 1/10 of sqrt(g h)
+    assert v["eos_c0"] == pytest.approx(20.0 * np.sqrt(v["g"] * 0.25))  # Mach 1/20 of sqrt(g h)
     assert v["wall_layers"] >= int(np.ceil(v["re_n_factor"] + 0.5))
     _, _, given = resolve("hydrostatic", "mps", scheme="weakly_compressible", eos_c0=40.0, re_n_factor=2.1)
     assert given["eos_c0"] == 40.0 and given["re_n_factor"] == 2.1    # what the run sets is kept

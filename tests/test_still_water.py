@@ -29,9 +29,9 @@ Measured (dp 0.025, 20 s, this commit):
   With the thesis' wall and surface (dummies outside the PPE, P = 0 at surface centres) P reads
   -6.7 % and the kinetic energy 5.6e-5 over the last 5 s.
 - MPS, scheme=weakly_compressible (explicit, no pressure solve, no fluid-fluid collision model):
-  kinetic energy 2.4e-5 M g h over 5-10 s, decaying to 1.9e-7 over the last 5 s; its pair terms
-  balance pair by pair, so its load is read by the force sensor as SPH's: F -0.67 %, P +0.72 % of
-  rho g h; the column settles by 0.24 % of its potential energy.
+  kinetic energy 1.5e-5 M g h over 5-10 s, decaying to 3.9e-8 over the last 5 s; its pair terms
+  balance pair by pair, so its load is read by the force sensor as SPH's: F -0.25 %, P +0.30 % of
+  rho g h; the column settles by 0.23 % of its potential energy.
 """
 import numpy as np
 import pytest
@@ -52,7 +52,7 @@ P_TOL = 0.01
 MEASURED = {"sph-dbc": {"ke": 4.99e-19, "load": 3.58e-4},
             "sph-adami": {"ke": 2.85e-25, "load": 4.58e-4},
             "mps": {"ke": 1.05e-4, "load": -0.02198},
-            "mps-wc": {"ke": 1.89e-7, "load": -0.00665}}
+            "mps-wc": {"ke": 3.89e-8, "load": -0.00255}}
 MARGIN = 1.5
 
 MPS_NOISY = ("measured at dp 0.025: MPS completes 20 s without a wall crossing, but its kinetic energy "
@@ -157,7 +157,7 @@ def test_still_water_kinetic_energy_and_wall_load_error_within_1p5x_of_their_mea
 # the start's (M g h / 2 for the column), measured at this commit: the column settles on its walls
 # (DBC's gap: 0.20 %), or sinks (MPS: its centre of mass 1.5 mm, 0.06 dp, lower; of the 1.79 J/m the
 # energy budget gives the fluid-fluid collision model 1.43 J/m and the scheme 0.25 J/m).
-PE_FALL = {"sph-dbc": 2.04e-3, "sph-adami": 6.2e-5, "mps": 1.167e-2, "mps-wc": 2.36e-3}
+PE_FALL = {"sph-dbc": 2.04e-3, "sph-adami": 6.2e-5, "mps": 1.167e-2, "mps-wc": 2.26e-3}
 PE_BOUND = 0.005    # the mission's: never more than 0.5 % below the still water's
 MPS_SINKS = ("measured 1.17 %: MPS's still column sinks by 0.06 dp; the fluid-fluid collision model takes "
              "1.43 J/m and the scheme 0.25 J/m over 20 s")

@@ -166,9 +166,11 @@ void MPSBase::acceleration_eos() {
       if (book && s_.kind[j] != FLUID) pw -= cg * pij * (ex * s_.vx[j] + ey * s_.vy[j]) / rhoi;
     }
     double lx = 0, ly = 0;
-    for (std::int64_t k = nb_.lap_start[i]; k < nb_.lap_start[i + 1]; ++k) {
-      const std::size_t j = nb_.lap_j[k];
-      const double w = nb_.lap_w[k], dux = s_.vx[j] - uxi, duy = s_.vy[j] - uyi;
+    const bool near = lap_is_near();  // the Laplacian's pairs and weights are the near list's
+    const std::int64_t k0 = near ? nb_.n_start[i] : nb_.lap_start[i], k1 = near ? nb_.n_start[i + 1] : nb_.lap_start[i + 1];
+    for (std::int64_t k = k0; k < k1; ++k) {
+      const std::size_t j = near ? nb_.n_j[k] : nb_.lap_j[k];
+      const double w = near ? nb_.n_w[k] : nb_.lap_w[k], dux = s_.vx[j] - uxi, duy = s_.vy[j] - uyi;
       lx += dux * w;
       ly += duy * w;
       if (book && s_.kind[j] != FLUID) pw += c_visc * w * (dux * s_.vx[j] + duy * s_.vy[j]);

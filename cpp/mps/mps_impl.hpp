@@ -40,13 +40,15 @@ struct MPSNeighbours {
 /// stay empty (dummies are only neighbours). Each thread collects a contiguous block of rows,
 /// then copies it into the shared CSR arrays. kDW: also cache (dw/dr)/r; kHL: the Laplacian pair
 /// coefficient is hl_pair, not w (compile-time, so the standard scheme's loop is unchanged).
-template <bool kDW, bool kHL, class W>
+/// kNoLap: no Laplacian list (its rows stay empty): the weakly-compressible scheme with re_lap = re_n
+/// takes its Laplacian from the near list.
+template <bool kDW, bool kHL, class W, bool kNoLap = false>
 void build_mps_neighbours(const ParticleStore& s, const CellList& cells, const W& wn, const W& wl,
                           MPSNeighbours& nb, std::vector<MPSNeighbours>& local) {
   const std::size_t n = s.size();
   nb.n_start.assign(n + 1, 0);
   nb.lap_start.assign(n + 1, 0);
-  const double rn2 = wn.re * wn.re, rl2 = wl.re * wl.re, tiny = 1e-24 * rl2;
+  const double rn2 = wn.re * wn.re, rl2 = kNoLap ? rn2 : wl.re * wl.re, tiny = 1e-24 * rl2;
   const int nthreads = omp_get_max_threads();
   if (static_cast<int>(local.size()) < nthreads) local.resize(nthreads);
 #pragma omp parallel num_threads(nthreads)
@@ -64,10 +66,12 @@ void build_mps_neighbours(const ParticleStore& s, const CellList& cells, const W
         const double dx = s.x[j] - xi, dy = s.y[j] - yi, r2 = dx * dx + dy * dy;
         if (r2 >= rl2) return;
         const double r = std::sqrt(r2);
-        L.lap_j.push_back(static_cast<std::int32_t>(j));
-        if constexpr (kHL) L.lap_w.push_back(mps::hl_pair(wl, r));
-        else L.lap_w.push_back(wl.w(r));
-        ++cl;
+        if constexpr (!kNoLap) {
+          L.lap_j.push_back(static_cast<std::int32_t>(j));
+          if constexpr (kHL) L.lap_w.push_back(mps::hl_pair(wl, r));
+          else L.lap_w.push_back(wl.w(r));
+          ++cl;
+        }
         if (r2 < rn2) {
           const double w = wn.w(r), f = r2 > tiny ? w / r2 : 0.0;
           L.n_j.push_back(static_cast<std::int32_t>(j));
@@ -135,6 +139,11 @@ class MPSBase : public Solver {
   virtual void build_neighbours() = 0;
   /// The higher-order source or the error-compensating source needs (dw/dr)/r in the cache.
   bool needs_dw() const { return p_.divergence == PPEDivergence::HS || p_.ecs; }
+  /// The weakly-compressible scheme with re_lap = re_n and the eq 10 Laplacian: its Laplacian list
+  /// would repeat the near list (the same pairs and weights), so it is not built.
+  bool lap_is_near() const {
+    return p_.pressure == MPSPressure::EOS && p_.re_lap == p_.re_n && p_.laplacian == LaplacianModel::Eq10;
+  }
   /// Weight of radius re_n (probe interpolation) and its derivative dw/dr (particle shifting).
   virtual double weight_n(double r) const = 0;
   virtual double weight_n_dw(double r) const = 0;
@@ -278,7 +287,10 @@ class MPS final : public MPSBase {
  protected:
   void build_neighbours() override {
     const bool dw = needs_dw(), hl = p_.laplacian == LaplacianModel::HL;
-    if (dw && hl) build_mps_neighbours<true, true>(s_, cells_, wn_, wl_, nb_, nb_local_);
+    if (lap_is_near()) {
+      if (dw) build_mps_neighbours<true, false, W, true>(s_, cells_, wn_, wl_, nb_, nb_local_);
+      else build_mps_neighbours<false, false, W, true>(s_, cells_, wn_, wl_, nb_, nb_local_);
+    } else if (dw && hl) build_mps_neighbours<true, true>(s_, cells_, wn_, wl_, nb_, nb_local_);
     else if (dw) build_mps_neighbours<true, false>(s_, cells_, wn_, wl_, nb_, nb_local_);
     else if (hl) build_mps_neighbours<false, true>(s_, cells_, wn_, wl_, nb_, nb_local_);
     else build_mps_neighbours<false, false>(s_, cells_, wn_, wl_, nb_, nb_local_);

@@ -21,11 +21,13 @@ from .walls import COLLISION_WALL, attach_case
 # weakly-compressible MPS (pressure=eos) without the fluid-fluid collision model, the wall contact
 # guard at 0.8 dp (at the default 0.97 dp the guard took 9 % of a Buchner run-up's released energy
 # at dp 0.02, at 0.8 dp 0.5 %), and a number-density radius of 3.1 dp (at 2.1 dp, about 12
-# neighbours, the run-up lost 8.3 % before impact, at 3.1 dp 2.6 %) with the wall layers that cover it.
+# neighbours, the run-up lost 8.3 % before impact, at 3.1 dp 2.6 %) with the wall layers that cover it;
+# the viscous Laplacian on the same radius (its list is most of the neighbour build, which is three
+# quarters of the step: 395 against 534 ns per particle-step on the dam break with 4.1 dp).
 SCHEMES = {
     "standard": {},
     "weakly_compressible": {"pressure": "eos", "fluid_collisions": False, "collision_a": 0.8,
-                            "re_n_factor": 3.1},
+                            "re_n_factor": 3.1, "re_lap_factor": 3.1},
 }
 
 
@@ -110,8 +112,10 @@ PARAMS = ParamSet([
           "Shakibaeinia 2020): density from continuity (eq 9) with a diffusive term, P = c0^2 (rho - rho0), "
           "an explicit step bound by dt <= cfl dp / (c0 + v_max), momentum-conserving eq 8 with P_i + P_j",
           kind=str, choices=("ppe", "eos"), cpp=True),
-    Param("eos_c0_factor", 10.0, "-", "pressure=eos: c0 = eos_c0_factor U, U the case's characteristic "
-          "velocity (as SPH's c0_factor): the Mach number is 1 / eos_c0_factor", low=1.0, high=200.0),
+    Param("eos_c0_factor", 20.0, "-", "pressure=eos: c0 = eos_c0_factor U, U the case's characteristic "
+          "velocity (as SPH's c0_factor): the Mach number is 1 / eos_c0_factor. An impact compresses the "
+          "water by about its speed over c0 (water hammer): at 10 a dam-break front meeting its wall "
+          "passed the density bound of 0.2", low=1.0, high=200.0),
     Param("eos_c0", 0.0, "m/s", "pressure=eos: speed of sound of P = c0^2 (rho - rho0); 0 = eos_c0_factor U "
           "(what the run then records)", low=0.0, high=2000.0, cpp=True),
     Param("eos_delta", 0.1, "-", "pressure=eos: density diffusion delta of delta h c0 lap(rho - rho_H), "
