@@ -22,8 +22,8 @@ from .walls import COLLISION_WALL, attach_case
 # guard at 0.8 dp (at the default 0.97 dp the guard took 9 % of a Buchner run-up's released energy
 # at dp 0.02, at 0.8 dp 0.5 %), and a number-density radius of 3.1 dp (at 2.1 dp, about 12
 # neighbours, the run-up lost 8.3 % before impact, at 3.1 dp 2.6 %) with the wall layers that cover it;
-# the viscous Laplacian on the same radius (its list is most of the neighbour build, which is three
-# quarters of the step: 395 against 534 ns per particle-step on the dam break with 4.1 dp).
+# the viscous Laplacian on the same radius, so that it is taken from the near list and only one list
+# is built (264 ns per particle-step on the dam break, one thread; 534 with two lists to 4.1 dp).
 SCHEMES = {
     "standard": {},
     "weakly_compressible": {"pressure": "eos", "fluid_collisions": False, "collision_a": 0.8,
