@@ -67,6 +67,15 @@ bool MPSBase::step(double t_target) {
     ScopedPhase ph(timers_, "update");
     pressure_update(dt);
   }
+  regularise(dt);
+  end_step(dt);  // wall motion, collision model (eq 35, fluid-fluid and wall), step modifiers
+  const bool ok = last_resid_ <= p_.ppe_tol;
+  return ok;
+}
+
+// The method's own regularisers after the position update, each booked in the energy budget:
+// dynamic stabilisation, then particle shifting (both schemes).
+void MPSBase::regularise(double dt) {
   if (p_.ds_distance > 0) {
     ScopedPhase ph(timers_, "stabilisation");
     booked_stage("stabilisation", [&] { dynamic_stabilisation(dt); });
@@ -75,9 +84,6 @@ bool MPSBase::step(double t_target) {
     ScopedPhase ph(timers_, "shifting");
     booked_stage("shifting", [&] { shift_particles(dt); });
   }
-  end_step(dt);  // wall motion, collision model (eq 35, fluid-fluid and wall), step modifiers
-  const bool ok = last_resid_ <= p_.ppe_tol;
-  return ok;
 }
 
 // Number density (eq 7), neighbour count, free-surface flag (eq 36-37). Default: surface when
@@ -116,7 +122,8 @@ void MPSBase::number_density_and_surface() {
 
 // dt = min(dt_max, cfl dp / v_max, 0.2 dp^2 / nu); the last steps before t_target are split
 // evenly so that no step is much shorter than the others (the eq 34 number-density term scales
-// with 1/dt^2).
+// with 1/dt^2). The weakly-compressible scheme (pressure = eos) is bound by the speed of sound
+// too: cfl dp / (c0 + v_max), the CFL condition of its explicit step (thesis eq 38 in the MPS spacing).
 double MPSBase::time_step(double t_target) const {
   const std::size_t n = s_.size();
   double v2max = 0;
@@ -126,7 +133,8 @@ double MPSBase::time_step(double t_target) const {
     v2max = std::max(v2max, s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i]);
   }
   double dt = p_.dt_max;
-  if (v2max > 0) dt = std::min(dt, p_.cfl * p_.dp / std::sqrt(v2max));
+  const double speed = (p_.pressure == MPSPressure::EOS ? p_.eos_c0 : 0.0) + std::sqrt(v2max);
+  if (speed > 0) dt = std::min(dt, p_.cfl * p_.dp / speed);
   if (p_.nu > 0) dt = std::min(dt, 0.2 * p_.dp * p_.dp / p_.nu);
   // t_ accumulates round-off: a remainder within 1e-9 dt of dt is one step, not two half steps
   const double remaining = t_target - t_;

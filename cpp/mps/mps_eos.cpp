@@ -1,7 +1,8 @@
 // Weakly-compressible MPS (MPSParams::pressure = eos): the MPS operators of eq 8-10 in an explicit
 // step, the density from continuity with a diffusive term and the pressure from a linear equation of
 // state (Shakibaeinia & Jin 2010; EWC-MPS, Jandaghian & Shakibaeinia 2020). No pressure solve: the
-// step is bound by the speed of sound, as in WCSPH. The semi-implicit path (mps.cpp) is untouched.
+// step is bound by the speed of sound, as in WCSPH. It shares the time step (MPSBase::time_step) and
+// the regularisers with the semi-implicit path (mps.cpp), whose own terms it does not touch.
 #include <algorithm>
 #include <cmath>
 
@@ -25,7 +26,7 @@ bool MPSBase::step_eos(double t_target) {
   double dt;
   {
     ScopedPhase ph(timers_, "rates");
-    dt = time_step_eos(t_target);
+    dt = time_step(t_target);
     density_eos(dt);          // rho^{k+1} from u^k
     wall_pressure_eos();      // walls from P(rho^{k+1})
     acceleration_eos();       // a from P(rho^{k+1})
@@ -34,33 +35,9 @@ bool MPSBase::step_eos(double t_target) {
     ScopedPhase ph(timers_, "update");
     integrate_eos(dt);
   }
-  if (p_.ds_distance > 0) {
-    ScopedPhase ph(timers_, "stabilisation");
-    booked_stage("stabilisation", [&] { dynamic_stabilisation(dt); });
-  }
-  if (p_.shifting > 0) {
-    ScopedPhase ph(timers_, "shifting");
-    booked_stage("shifting", [&] { shift_particles(dt); });
-  }
+  regularise(dt);
   end_step(dt);
   return true;
-}
-
-// dt = min(dt_max, cfl dp / (c0 + v_max), 0.2 dp^2 / nu_eff), split evenly before t_target as
-// MPSBase::time_step does. The acoustic bound is the CFL condition of the explicit step (thesis
-// eq 38 in the MPS spacing).
-double MPSBase::time_step_eos(double t_target) const {
-  const std::size_t n = s_.size();
-  double v2max = 0;
-#pragma omp parallel for schedule(static) reduction(max : v2max)
-  for (std::size_t i = 0; i < n; ++i)
-    if (s_.kind[i] == FLUID) v2max = std::max(v2max, s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i]);
-  double dt = std::min(p_.dt_max, p_.cfl * p_.dp / (p_.eos_c0 + std::sqrt(v2max)));
-  if (p_.nu > 0) dt = std::min(dt, 0.2 * p_.dp * p_.dp / p_.nu);
-  const double remaining = t_target - t_;
-  if (remaining <= dt * (1.0 + 1e-9)) return remaining;
-  if (remaining < 2.0 * dt) return 0.5 * remaining;
-  return dt;
 }
 
 // Wall and dummy pressure from the fluid within re_n (Adami et al. 2012 eq 27 with the MPS
@@ -101,7 +78,7 @@ void MPSBase::wall_pressure_eos() {
 // tension (a closed-tank dam break at dp 0.02 stopped at 0.64 s on a density error of -0.42).
 void MPSBase::density_eos(double dt) {
   const std::size_t n = s_.size();
-  drho_eos_.assign(n, 0.0);
+  drho_eos_.resize(n);  // written for every fluid particle, read only for them
   const double cg = gradient_constant();
   const double c_diff = p_.eos_delta * 0.5 * p_.re_n * p_.eos_c0 * mps::laplacian_constant(lat_n_, 1.0);
   const double rho0 = p_.rho0, c2 = p_.eos_c0 * p_.eos_c0;
@@ -139,13 +116,18 @@ void MPSBase::density_eos(double dt) {
 // velocity (no slip).
 void MPSBase::acceleration_eos() {
   const std::size_t n = s_.size();
-  ax_eos_.assign(n, 0.0);
-  ay_eos_.assign(n, 0.0);
+  ax_eos_.resize(n);  // written for every fluid particle, read only for them
+  ay_eos_.resize(n);
   const double cg = gradient_constant();
   const double c_visc = laplacian_constant(p_.nu);
   const double h = 0.5 * p_.re_n, c_q = p_.rho0 * p_.eos_alpha * p_.eos_c0 * h, eps = 0.01 * h * h;
   const bool q_on = p_.eos_alpha > 0;
   const bool book = has_moving_walls_;
+  // the Laplacian's list: the near list itself where it would repeat it (lap_is_near)
+  const bool near = lap_is_near();
+  const std::int64_t* lap_start = near ? nb_.n_start.data() : nb_.lap_start.data();
+  const std::int32_t* lap_j = near ? nb_.n_j.data() : nb_.lap_j.data();
+  const double* lap_w = near ? nb_.n_w.data() : nb_.lap_w.data();
   double power = 0;
 #pragma omp parallel for schedule(static) reduction(+ : power)
   for (std::size_t i = 0; i < n; ++i) {
@@ -166,11 +148,9 @@ void MPSBase::acceleration_eos() {
       if (book && s_.kind[j] != FLUID) pw -= cg * pij * (ex * s_.vx[j] + ey * s_.vy[j]) / rhoi;
     }
     double lx = 0, ly = 0;
-    const bool near = lap_is_near();  // the Laplacian's pairs and weights are the near list's
-    const std::int64_t k0 = near ? nb_.n_start[i] : nb_.lap_start[i], k1 = near ? nb_.n_start[i + 1] : nb_.lap_start[i + 1];
-    for (std::int64_t k = k0; k < k1; ++k) {
-      const std::size_t j = near ? nb_.n_j[k] : nb_.lap_j[k];
-      const double w = near ? nb_.n_w[k] : nb_.lap_w[k], dux = s_.vx[j] - uxi, duy = s_.vy[j] - uyi;
+    for (std::int64_t k = lap_start[i]; k < lap_start[i + 1]; ++k) {
+      const std::size_t j = lap_j[k];
+      const double w = lap_w[k], dux = s_.vx[j] - uxi, duy = s_.vy[j] - uyi;
       lx += dux * w;
       ly += duy * w;
       if (book && s_.kind[j] != FLUID) pw += c_visc * w * (dux * s_.vx[j] + duy * s_.vy[j]);

@@ -167,9 +167,9 @@ class MPSBase : public Solver {
   void pressure_update(double dt); // eq 8 with P_min, then x += u dt
   void shift_particles(double dt);  // particle shifting (MPSParams::shifting)
   void dynamic_stabilisation(double dt);  // MPSParams::ds_distance
+  void regularise(double dt);       // dynamic stabilisation and shifting, booked (both schemes)
   // ---- weakly-compressible MPS (pressure = eos; mps_eos.cpp) ----
   bool step_eos(double t_target);
-  double time_step_eos(double t_target) const;
   void wall_pressure_eos();        // wall and dummy pressure from their fluid neighbours
   void density_eos(double dt);     // continuity (eq 9) with density diffusion: rho^{k+1}, P
   void acceleration_eos();         // eq 8 in the symmetric form, eq 10, g
