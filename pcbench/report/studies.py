@@ -176,21 +176,28 @@ VISC_KEY = {"sph": "alpha", "mps": "nu"}
 THESIS_BEST = {"sph": "alpha between 1.08e-1 and 3e-1", "mps": "nu = 1e-3"}
 
 
+def _model(r) -> tuple[str, str]:
+    """(method, scheme) of a run, the scheme empty for the thesis' (SPH thesis, MPS standard)."""
+    scheme = r.manifest["parameters"].get("scheme") or ""
+    return r.manifest["method"], "" if scheme in ("thesis", "standard") else scheme
+
+
 @register_study
 def viscosity_sweep(results: Path, report: Path) -> Section | None:
     runs = _runs_under(results / "viscosity_sweep")
     if not runs:
         return None
     sec = Section("viscosity_sweep", "Viscosity sweep (thesis Table 2, Fig. 15)",
-                  "Dam-break front for five viscosities per method; the equivalent viscosity of "
+                  "Dam-break front for five viscosities per method and scheme; the equivalent viscosity of "
                   "eq 25, nu = alpha c0 h / 8, beside each SPH run; best match to Martin & Moyce.")
-    methods = sorted({r.manifest["method"] for r in runs})
-    fig, axes = plt.subplots(1, len(methods), figsize=(5.5 * len(methods), 4), squeeze=False)
+    models = sorted({_model(r) for r in runs})
+    fig, axes = plt.subplots(1, len(models), figsize=(5.5 * len(models), 4), squeeze=False)
     rows = []
-    for k, meth in enumerate(methods):
+    for k, (meth, scheme) in enumerate(models):
+        name = meth.upper() + (f" [{scheme}]" if scheme else "")
         ax = axes[0][k]
         sec.provenance = _plot_experiments(ax)
-        mr = sorted([r for r in runs if r.manifest["method"] == meth],
+        mr = sorted([r for r in runs if _model(r) == (meth, scheme)],
                     key=lambda r: r.manifest["parameters"][VISC_KEY[meth]])
         best = None
         for r in mr:
@@ -202,18 +209,19 @@ def viscosity_sweep(results: Path, report: Path) -> Section | None:
             met = _front_metrics(r, L, g)
             rms = met["martin_moyce_1952"]["rms_rel_error"]
             nu_eq = val * v["c0"] * v["h_factor"] * v["dp"] / 8 if meth == "sph" else val
-            rows.append([meth, f"{val:g}", f"{nu_eq:.3g}", f"{100 * met['martin_moyce_1952']['max_abs_rel_error']:.1f}",
+            rows.append([name, f"{val:g}", f"{nu_eq:.3g}", f"{100 * met['martin_moyce_1952']['max_abs_rel_error']:.1f}",
                          f"{100 * rms:.1f}", f"{100 * met['koshizuka_oka_1996']['max_abs_rel_error']:.1f}",
                          r.manifest["status"], f"{r.manifest['wall_seconds_step_loop']:.1f}"])
             if best is None or rms < best[1]:
                 best = (val, rms)
             sec.runs.append(run_summary(r))
-        ax.set_title(meth.upper())
+        ax.set_title(name)
         _front_axes(ax)
         if best:
-            sec.notes.append(f"{meth.upper()}: best match to Martin & Moyce (rms over T in [1.5, 3]) at "
-                             f"{VISC_KEY[meth]} = {best[0]:g} ({100 * best[1]:.1f} %); thesis: {THESIS_BEST[meth]}.")
-            sec.thresholds.append(Threshold(f"{meth.upper()} best-match front rms error vs Martin & Moyce",
+            thesis = f"; thesis: {THESIS_BEST[meth]}" if not scheme else ""
+            sec.notes.append(f"{name}: best match to Martin & Moyce (rms over T in [1.5, 3]) at "
+                             f"{VISC_KEY[meth]} = {best[0]:g} ({100 * best[1]:.1f} %){thesis}.")
+            sec.thresholds.append(Threshold(f"{name} best-match front rms error vs Martin & Moyce",
                                             best[1], FRONT_LIMIT))
     _finish(fig, axes, sec, report, "viscosity_sweep.png", "Front for each viscosity (thesis Fig. 15).")
     sec.tables.append(Table("Viscosity sweep (front errors in %)",
@@ -478,8 +486,7 @@ def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> Non
         if r.timeseries["t"].iloc[-1] < 5.0 * T:
             continue
         m = runup_summary(r.timeseries, v, 3.0 * T, 5.0 * T)
-        if v.get("scheme", "thesis") in ("thesis", "standard"):  # the methods' comparison below: the thesis' schemes
-            by_dp.setdefault(v["dp"], {})[_label(r)] = m["wall_load"]
+        by_dp.setdefault(v["dp"], {})[_label(r)] = m["wall_load"]
         pair = f"{m['wall_force_sensor']:.0f}" if np.isfinite(m["wall_force_sensor"]) else "-"
         rows.append([_label(r), f"{v['dp']:g}", f"{m['wall_force_pressure']:.0f}", pair, f"{m['wall_force_collision']:.0f}",
                      f"{m['wall_load']:.0f}", f"{m['balance']:.0f}", f"{m['ratio_load']:.3f}",
@@ -514,10 +521,12 @@ def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> Non
         "energy released)",
         ["run", "dp", "pressure", "force sensor", "collision", "load", "balance", "ratio", "depth / Ritter (m)",
          "velocity / Ritter (m/s)", "run-up (m)", "energy lost (%)"], rows))
+    # each MPS scheme's load against the thesis' SPH-Adami (no scheme tag) at the same dp
     for dp, forces in sorted(by_dp.items()):
-        sph = next((f for k, f in forces.items() if k.startswith("SPH-ADAMI")), None)
-        if sph and "MPS" in forces:
-            sec.thresholds.append(Threshold(f"dp {dp:g}: |MPS wall load / SPH-Adami wall load - 1|",
-                                            abs(forces["MPS"] / sph - 1.0), 0.10))
+        sph = next((f for k, f in forces.items() if k.startswith("SPH-ADAMI") and "[" not in k), None)
+        for name, load in forces.items():
+            if sph and name.startswith("MPS") and " cfl " not in name:
+                sec.thresholds.append(Threshold(f"dp {dp:g}: |{name} wall load / SPH-Adami wall load - 1|",
+                                                abs(load / sph - 1.0), 0.10))
 
 

@@ -11,11 +11,12 @@ studies:
       sph-adami: {method: sph, set: {alpha: 0.1, wall: adami, collision_a: 0.8, collision_b: 0.2}}
       sph-adami-ld: {method: sph, set: {wall: adami, collision_a: 0.8, collision_b: 0.2, scheme: low_dissipation}}
       mps: {method: mps, set: {nu: 1.0e-6}}
+      mps-wc: {method: mps, set: {nu: 1.0e-6, scheme: weakly_compressible}}
   viscosity_sweep:
     # thesis Table 2 / Fig. 15
     set: {dp: 0.00375, t_end: 0.3, vtk: false, snapshot_dt: 0.1}
     sph: {alpha: [1.08e-5, 1.08e-3, 1.08e-1, 0.3, 0.538]}
-    mps: {nu: [1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2]}
+    mps: {nu: [1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2], schemes: [standard, weakly_compressible]}
   hydrostatic:
     # thesis 4.1, Fig. 24-26: mid-bottom wall pressure vs rho g h
     set: {dp: 0.01, t_end: 2.0, vtk: false, snapshot_dt: 0.5}
@@ -25,6 +26,7 @@ studies:
       sph-adami: {method: sph, set: {wall: adami}}
       sph-dbc: {method: sph, set: {wall: dbc}}
       mps: {method: mps, set: {}}
+      mps-wc: {method: mps, set: {scheme: weakly_compressible}}
   collision_sensitivity:
     # thesis Table 3, Fig. 32 (dam-break pressure set-up: L = 0.4 m, 3200 particles)
     set: {dp: 0.01, t_end: 3.0, vtk: false, snapshot_dt: 0.5, output_dt: 0.002}
@@ -34,6 +36,11 @@ studies:
       case3: {method: sph, set: {wall: adami, collision_a: 0.80, collision_b: 0.35}}
       case4: {method: sph, set: {wall: adami, collision_a: 0.92, collision_b: 0.20}}
       case5: {method: sph, set: {wall: adami, collision_a: 0.92, collision_b: 0.35}}
+      # MPS: the thesis' collision model (0.97, 0.2) on every pair, a higher restitution, and the
+      # weakly-compressible scheme with the model against walls only (0.8, 0.2)
+      mps: {method: mps, set: {}}
+      mps-b0.35: {method: mps, set: {collision_b: 0.35}}
+      mps-wc: {method: mps, set: {scheme: weakly_compressible}}
   buchner_pressure:
     # Buchner (2002) P1 on the downstream wall, and the run-up's wall load against the control-volume
     # momentum balance for SPH-Adami, SPH-DBC and MPS at three resolutions (convergence in dp)
@@ -51,6 +58,9 @@ studies:
       mps-dp0.005: {method: mps, set: {dp: 0.005}}
       # half the time step at dp 0.01 (dp 0.005's step): the MPS wall load's dependence on dt
       mps-cfl0.1: {method: mps, set: {cfl: 0.1}}
+      mps-wc: {method: mps, set: {scheme: weakly_compressible}}
+      mps-wc-dp0.02: {method: mps, set: {dp: 0.02, scheme: weakly_compressible}}
+      mps-wc-dp0.005: {method: mps, set: {dp: 0.005, scheme: weakly_compressible}}
   sloshing:
     # thesis 3.2 / 4.3 (P on the left wall at the still level, moving with the tank), Faltinsen et al.
     # (2000) elevation gauge, SPHERIC Test 10 sensor 1; SPH-DBC, SPH-Adami + collision, MPS
@@ -60,14 +70,17 @@ studies:
       thesis-sph-adami-ld: {case: sloshing, method: sph, set: {wall: adami, scheme: low_dissipation}}
       thesis-sph-dbc: {case: sloshing, method: sph, set: {wall: dbc, collision_a: 0}}
       thesis-mps: {case: sloshing, method: mps, set: {}}
+      thesis-mps-wc: {case: sloshing, method: mps, set: {scheme: weakly_compressible}}
       faltinsen-sph-adami: {case: sloshing_faltinsen, method: sph, set: {wall: adami, vtk: false}}
       faltinsen-sph-adami-ld: {case: sloshing_faltinsen, method: sph, set: {wall: adami, vtk: false, scheme: low_dissipation}}
       faltinsen-sph-dbc: {case: sloshing_faltinsen, method: sph, set: {wall: dbc, collision_a: 0, vtk: false}}
       faltinsen-mps: {case: sloshing_faltinsen, method: mps, set: {vtk: false}}
+      faltinsen-mps-wc: {case: sloshing_faltinsen, method: mps, set: {vtk: false, scheme: weakly_compressible}}
       spheric10-sph-adami: {case: sloshing_spheric10, method: sph, set: {wall: adami, vtk: false}}
       spheric10-sph-adami-ld: {case: sloshing_spheric10, method: sph, set: {wall: adami, vtk: false, scheme: low_dissipation}}
       spheric10-sph-dbc: {case: sloshing_spheric10, method: sph, set: {wall: dbc, collision_a: 0, vtk: false}}
       spheric10-mps: {case: sloshing_spheric10, method: mps, set: {vtk: false}}
+      spheric10-mps-wc: {case: sloshing_spheric10, method: mps, set: {vtk: false, scheme: weakly_compressible}}
   wavemaker:
     # thesis 4.4 / Table 4-5 (h 1 m, dp 0.02, T 1 s, S 0.16 m, c0 150, 60 s): wall, sponge, damping zone;
     # transfer function in the linear regime (h 0.3 m, H/L ~ 0.01) over kh; CIEMito against the experiment
@@ -84,9 +97,13 @@ studies:
       tf-T2.0: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, alpha: 0.01, period: 2.0, wave_height: 0.02, end: damping, flume_length: 7.0, t_end: 22, probes: "G1:1.2,0.3@eta;G2:2.0,0.3@eta"}}
       tf-T3.0: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, c0: 17, alpha: 0.01, period: 3.0, wave_height: 0.02, end: damping, flume_length: 9.0, t_end: 30, probes: "G1:1.2,0.3@eta;G2:2.4,0.3@eta"}}
       tf-mps-T1.0: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 1.0, wave_height: 0.015, end: damping, flume_length: 5.0, t_end: 15, probes: "G1:1.2,0.3@eta;G2:1.5,0.3@eta"}}
+      tf-mps-wc-T1.0: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 1.0, wave_height: 0.015, end: damping, flume_length: 5.0, t_end: 15, probes: "G1:1.2,0.3@eta;G2:1.5,0.3@eta", scheme: weakly_compressible}}
       tf-mps-T1.5: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 1.5, wave_height: 0.02, end: damping, flume_length: 6.0, t_end: 18, probes: "G1:1.2,0.3@eta;G2:1.8,0.3@eta"}}
+      tf-mps-wc-T1.5: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 1.5, wave_height: 0.02, end: damping, flume_length: 6.0, t_end: 18, probes: "G1:1.2,0.3@eta;G2:1.8,0.3@eta", scheme: weakly_compressible}}
       tf-mps-T2.0: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 2.0, wave_height: 0.02, end: damping, flume_length: 7.0, t_end: 22, probes: "G1:1.2,0.3@eta;G2:2.0,0.3@eta"}}
+      tf-mps-wc-T2.0: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 2.0, wave_height: 0.02, end: damping, flume_length: 7.0, t_end: 22, probes: "G1:1.2,0.3@eta;G2:2.0,0.3@eta", scheme: weakly_compressible}}
       tf-mps-T3.0: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 3.0, wave_height: 0.02, end: damping, flume_length: 9.0, t_end: 30, probes: "G1:1.2,0.3@eta;G2:2.4,0.3@eta"}}
+      tf-mps-wc-T3.0: {case: wavemaker, method: mps, set: {depth: 0.3, dp: 0.01, period: 3.0, wave_height: 0.02, end: damping, flume_length: 9.0, t_end: 30, probes: "G1:1.2,0.3@eta;G2:2.4,0.3@eta", scheme: weakly_compressible}}
       # transfer function over kh 0.5-3 at two depths, H = 2.5 dp, the low-dissipation scheme beside the
       # thesis setting (alpha 0.01): h 0.3 m at dp 0.01 (gauge G1 at 4 h), h 1 m at dp 0.02 (G1 at 2 h)
       tf-ld-T0.64: {case: wavemaker, method: sph, set: {depth: 0.3, dp: 0.01, period: 0.64, wave_height: 0.025, end: damping, damping_length: 0.63611, flume_length: 2.313192, t_end: 6.8207, output_dt: 0.01, probes: "G1:1.2,0.3@eta;G2:1.359,0.3@eta", c0: 17, scheme: low_dissipation}}
@@ -120,6 +137,7 @@ studies:
       rte-c030-dp0.01: {case: wavemaker, method: sph, set: {end: damping, t_end: 12, c0: 30, dp: 0.01}}
       ciemito-sph: {case: wavemaker_ciemito, method: sph, set: {dp: 0.0075, t_end: 8.5}}
       ciemito-mps: {case: wavemaker_ciemito, method: mps, set: {dp: 0.0075, t_end: 8.5}}
+      ciemito-mps-wc: {case: wavemaker_ciemito, method: mps, set: {dp: 0.0075, t_end: 8.5, scheme: weakly_compressible}}
   efficiency:
     # thesis 3.3, Fig. 22-23: ns per particle-step vs size; front error vs wall time
     bench: {sizes: [1, 2, 4], threads: [1, 2], repeats: 3, methods: [sph, mps]}
@@ -197,3 +215,13 @@ studies:
                                grid: {cfl: [0.1, 0.2, 0.4], dt_max: [5.0e-4, 1.0e-3, 2.0e-3]}}
       sloshing-mps-relaxation-surface: {case: sloshing, method: mps, set: {dp: 0.01, t_end: 2.6},
                                         grid: {relaxation: [0.01, 0.1], beta1: [0.95, 0.97], beta2: [0.8, 0.85, 0.9]}}
+      # weakly-compressible MPS: Courant number against the speed of sound (Mach 1/5 to 1/40), and its
+      # density diffusion against its artificial viscosity
+      hydrostatic-mps-wc-cfl-c0: {case: hydrostatic, method: mps, set: {dp: 0.02, t_end: 2.0, scheme: weakly_compressible},
+                                  grid: {cfl: [0.1, 0.2, 0.4, 0.8], eos_c0_factor: [5, 10, 20, 40]}}
+      dambreak-mps-wc-cfl-c0: {case: dambreak, method: mps, set: {dp: 0.01, t_end: 1.0, scheme: weakly_compressible},
+                               grid: {cfl: [0.1, 0.2, 0.4, 0.8], eos_c0_factor: [5, 10, 20, 40]}}
+      dambreak-mps-wc-delta-alpha: {case: dambreak, method: mps, set: {dp: 0.01, t_end: 1.0, scheme: weakly_compressible},
+                                    grid: {eos_delta: [0, 0.05, 0.1, 0.2], eos_alpha: [0, 0.01, 0.05]}}
+      sloshing-mps-wc-cfl-c0: {case: sloshing, method: mps, set: {dp: 0.01, t_end: 2.6, scheme: weakly_compressible},
+                               grid: {cfl: [0.1, 0.2, 0.4], eos_c0_factor: [10, 20, 40]}}

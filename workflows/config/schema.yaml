@@ -31,10 +31,14 @@ properties:
           set: {type: object}
           sph:
             type: object
-            properties: {alpha: {type: array, items: {type: number, minimum: 0}}}
+            properties:
+              alpha: {type: array, items: {type: number, minimum: 0}}
+              schemes: {type: array, minItems: 1, items: {type: string}, description: "SPH scheme presets (methods/sph.py SCHEMES)"}
           mps:
             type: object
-            properties: {nu: {type: array, items: {type: number, exclusiveMinimum: 0}}}
+            properties:
+              nu: {type: array, items: {type: number, exclusiveMinimum: 0}}
+              schemes: {type: array, minItems: 1, items: {type: string}, description: "MPS scheme presets (methods/mps.py SCHEMES)"}
       hydrostatic:
         type: object
         required: [set, variants]

@@ -47,3 +47,13 @@ def variant_outputs(key, st):
     REPORT_INPUTS.extend(outs)
     return outs
 
+
+
+def scheme_folders(st, methods):
+    """(folder, method, scheme or None) of each method of a per-method study: one folder per entry
+    of the method's optional `schemes` list (METHOD-SCHEME), else one (METHOD)."""
+    out = []
+    for m in methods:
+        schemes = st.get(m, {}).get("schemes")
+        out += [(m, m, None)] if not schemes else [(f"{m}-{s}", m, s) for s in schemes]
+    return out

@@ -1,26 +1,35 @@
-# Viscosity sweep (thesis Table 2, Fig. 15): SPH alpha and MPS nu, one run each.
+# Viscosity sweep (thesis Table 2, Fig. 15): SPH alpha and MPS nu, one run each; a method's
+# optional `schemes` list runs the sweep once per scheme (folder METHOD-SCHEME).
 VS = study("viscosity_sweep")
 VS_PARAM = {"sph": "alpha", "mps": "nu"}
 
 
+VS_MODEL = {f: (m, s) for f, m, s in scheme_folders(VS, VS_PARAM)}
+
+
 rule viscosity_sweep_run:
     output:
-        f"{R}/viscosity_sweep/{{method}}/{{value}}/manifest.json",
+        f"{R}/viscosity_sweep/{{model}}/{{value}}/manifest.json",
     log:
-        f"{R}/logs/viscosity_sweep/{{method}}-{{value}}.log",
+        f"{R}/logs/viscosity_sweep/{{model}}-{{value}}.log",
     threads: config.get("threads", 2)
     params:
-        sets=lambda w: set_args(VS["set"], {VS_PARAM[w.method]: w.value, "threads": config.get("threads", 2)}),
+        method=lambda w: VS_MODEL[w.model][0],
+        sets=lambda w: set_args(
+            VS["set"],
+            {"scheme": VS_MODEL[w.model][1]} if VS_MODEL[w.model][1] else {},
+            {VS_PARAM[VS_MODEL[w.model][0]]: w.value, "threads": config.get("threads", 2)},
+        ),
     conda:
         "../envs/pcbench.yaml"
     shell:
-        "pcbench run dambreak --quiet --overwrite --method {wildcards.method} {params.sets} "
+        "pcbench run dambreak --quiet --overwrite --method {params.method} {params.sets} "
         "--out $(dirname {output}) > {log} 2>&1"
 
 
 VS_RUNS = [
-    f"{R}/viscosity_sweep/{m}/{v}/manifest.json"
-    for m, key in VS_PARAM.items()
-    for v in VS.get(m, {}).get(key, [])
+    f"{R}/viscosity_sweep/{folder}/{v}/manifest.json"
+    for folder, m, _ in scheme_folders(VS, VS_PARAM)
+    for v in VS.get(m, {}).get(VS_PARAM[m], [])
 ]
 REPORT_INPUTS.extend(VS_RUNS)
