@@ -54,6 +54,33 @@ def _first_harmonic(r, g) -> float | None:
     return _after_arrival(r, g, waves.first_harmonic_height, r.manifest["parameters"]["period"])
 
 
+def _wavelength(r, g1, g2) -> float | None:
+    """Wavelength from the fundamental's phase lag between gauges g1 and g2 (downstream), over the
+    window after the train is established at g2; None without a second gauge or a window."""
+    v, ts = r.manifest["parameters"], r.timeseries
+    if g2["x"] <= g1["x"]:
+        return None
+    try:
+        return waves.phase_lag_wavelength(ts.t.to_numpy(), ts[g1["name"]].to_numpy(), ts[g2["name"]].to_numpy(),
+                                          g2["x"] - g1["x"], v["period"], L_guess=waves.wavelength(v["period"], v["depth"]),
+                                          t_start=_arrival(v, g2["x"]))
+    except ValueError:
+        return None
+
+
+def _surface_noise(r, g) -> float | None:
+    """RMS of a gauge's elevation about its mean and first three harmonics of the piston period,
+    after the train is established (the free surface's noise, m); None without a window."""
+    from ..analysis.sloshing import forced_response_noise
+
+    v, ts = r.manifest["parameters"], r.timeseries
+    try:
+        return forced_response_noise(ts.t.to_numpy(), ts[g["name"]].to_numpy(), v["period"],
+                                     t_start=_arrival(v, g["x"]))["residual_rms"]
+    except ValueError:
+        return None
+
+
 def _name(r) -> str:
     v = r.manifest["parameters"]
     kernel = f" h_kernel={v['h_factor']:.3g} dp" if "h_factor" in v else ""
@@ -138,14 +165,24 @@ def wavemaker(results: Path, report: Path) -> Section | None:
                     continue
                 ratio = H1 / S      # first-order theory's quantity; the crest-to-trough height beside it
                 theory = float(waves.biesel_height_to_stroke(k))
+                L_th = waves.wavelength(v["period"], v["depth"])
+                L = _wavelength(r, g[0], g[1]) if len(g) > 1 else None
+                noise = _surface_noise(r, g[0])
                 ax.plot(k, ratio, "o" if r.manifest["method"] == "sph" else "s", mfc="none",
                         label=f"{_label(r)} T={v['period']:g} s")
                 rows.append([_name(r), f"{k:.3f}", f"{S:.4f}", f"{H1:.4f}", f"{st.H_mean:.4f}", f"{ratio:.3f}",
                              f"{theory:.3f}", f"{100 * (ratio / theory - 1):+.1f}",
                              f"{100 * (st.H_mean / S / theory - 1):+.1f}",
-                             f"{100 * H1 / waves.wavelength(v['period'], v['depth']):.2f}"])
+                             f"{100 * H1 / L_th:.2f}",
+                             "-" if L is None else f"{100 * (L / L_th - 1):+.1f}",
+                             "-" if noise is None else f"{noise / v['dp']:.3f}"])
                 sec.thresholds.append(Threshold(f"{_name(r)}: |H1 / H_Biesel - 1| at {g[0]['name']}",
                                                 abs(ratio / theory - 1), 0.10))
+                if L is not None:
+                    sec.thresholds.append(Threshold(f"{_name(r)}: |L / L_Airy - 1|, {g[0]['name']} to {g[1]['name']}",
+                                                    abs(L / L_th - 1), 0.03))
+                if noise is not None:
+                    sec.thresholds.append(Threshold(f"{_name(r)}: surface noise at {g[0]['name']} / dp", noise / v["dp"], 0.2))
             ax.set_xlabel("kh")
             ax.set_ylabel("H / S")
             ax.set_xscale("log")
@@ -155,7 +192,9 @@ def wavemaker(results: Path, report: Path) -> Section | None:
             sec.tables.append(Table("Transfer function (first gauge; H1 first harmonic at the piston period, "
                                     "H zero up-crossing mean)",
                                     ["run", "kh", "stroke S [m]", "H1 [m]", "H [m]", "H1 / S", "Biesel",
-                                     "H1 error %", "H error %", "H1 / L %"], rows))
+                                     "H1 error %", "H error %", "H1 / L %",
+                                    "L error % (phase lag, first two gauges, against Airy)",
+                                    "noise / dp (RMS about the mean and three harmonics, first gauge)"], rows))
 
         rows = []
         for r in flumes:
