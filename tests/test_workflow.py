@@ -63,7 +63,7 @@ def quick_report(quick_workflow):
 
 THRESHOLD_ROW = re.compile(r'<tr class="threshold"><td>(.*?)</td><td class="measured">([^<]*)</td>\s*'
                            r'<td>(&lt;|&gt;) ([^<]*)</td><td class="(pass|fail)">', re.S)
-# the quick configuration's coarse runs miss these report thresholds (measured: 15 of 48; every
+# the quick configuration's coarse runs miss these report thresholds (measured: 21 of 66; every
 # other threshold of the report passes there): a new miss fails the test
 QUICK_MISSES = {
     "MPS: |wall pressure / rho g h - 1|, last 0.5 s",
@@ -88,6 +88,16 @@ QUICK_MISSES = {
     # wall impact (t 0.315 s) with the close-pair term at 0.5 dp, 2.5 % at 0.4 dp, 1.7 % without it;
     # a shallow tank's impacts reach 4-6 % under every scheme (thesis 4.9 %, no close-pair term 4.1 %)
     "SPH-ADAMI coll(0.8,0.2) [low_dissipation]: max density error",
+    # weakly-compressible MPS on the run-up at dp 0.04 (15 particles deep): first impact 8.8 % late,
+    # plateau at P1 49 % (0.16 m) and 25 % (0.2 H) off the experiment, where the standard scheme reads
+    # 28 %, 78 % and 68 %; its wall load reads 0.93 of its momentum balance and 1.12 of SPH-Adami's
+    "MPS [weakly_compressible]: |first impact time / experiment - 1|",
+    "MPS [weakly_compressible]: |mean pstar [3, 5] at 0.16 m / experiment - 1|",
+    "MPS [weakly_compressible]: |mean pstar [3, 5] at 0.2 H / experiment - 1|",
+    "dp 0.04: |MPS [weakly_compressible] wall load / SPH-Adami wall load - 1|",
+    # Faltinsen over 2 s at dp 0.04: 21 % (standard), 30 % (weakly compressible); SPH-Adami 27 %
+    "Faltinsen, MPS, dp = 0.04 m: elevation RMS error / max |eta_exp|",
+    "Faltinsen, MPS [weakly_compressible], dp = 0.04 m: elevation RMS error / max |eta_exp|",
     # the coarse flume's five-gauge fit reads Kr 2.36 in front of the solid wall at dp 0.03
     "SPH-ADAMI coll(0.8,0.2) end=wall T=1.5 s h=0.3 m dp=0.03 m h_kernel=2 dp: reflection coefficient "
     "physical (Kr <= 1.1)",
