@@ -63,7 +63,7 @@ def quick_report(quick_workflow):
 
 THRESHOLD_ROW = re.compile(r'<tr class="threshold"><td>(.*?)</td><td class="measured">([^<]*)</td>\s*'
                            r'<td>(&lt;|&gt;) ([^<]*)</td><td class="(pass|fail)">', re.S)
-# the quick configuration's coarse runs miss these report thresholds (measured: 21 of 66; every
+# the quick configuration's coarse runs miss these report thresholds (measured: 23 of 68; every
 # other threshold of the report passes there): a new miss fails the test
 QUICK_MISSES = {
     "MPS: |wall pressure / rho g h - 1|, last 0.5 s",
@@ -98,6 +98,10 @@ QUICK_MISSES = {
     # Faltinsen over 2 s at dp 0.04: 21 % (standard), 30 % (weakly compressible); SPH-Adami 27 %
     "Faltinsen, MPS, dp = 0.04 m: elevation RMS error / max |eta_exp|",
     "Faltinsen, MPS [weakly_compressible], dp = 0.04 m: elevation RMS error / max |eta_exp|",
+    # the weakly-compressible MPS step is bound by the speed of sound: to T = 3 it takes 1.1x (dp
+    # 0.015) and 2.8x (dp 0.0075) the thesis SPH's wall time here, where the standard MPS takes 0.19x and 0.60x
+    "MPS [weakly_compressible] / SPH wall seconds to T = 3, dp = 0.015",
+    "MPS [weakly_compressible] / SPH wall seconds to T = 3, dp = 0.0075",
     # the coarse flume's five-gauge fit reads Kr 2.36 in front of the solid wall at dp 0.03
     "SPH-ADAMI coll(0.8,0.2) end=wall T=1.5 s h=0.3 m dp=0.03 m h_kernel=2 dp: reflection coefficient "
     "physical (Kr <= 1.1)",

@@ -267,26 +267,29 @@ def efficiency(results: Path, report: Path) -> Section | None:
     if acc:
         fig, ax = plt.subplots(figsize=(5.5, 3.8))
         rows = []
-        for meth in sorted({r.manifest["method"] for r in acc}):
+        for model in sorted({_model(r) for r in acc}):
+            name = model[0].upper() + (f" [{model[1]}]" if model[1] else "")
             pts = []
-            for r in sorted([r for r in acc if r.manifest["method"] == meth],
+            for r in sorted([r for r in acc if _model(r) == model],
                             key=lambda r: r.manifest["particles"]["fluid"]):
                 v = r.manifest["parameters"]
                 s = front_error_summary(r.timeseries, v["column_width"], v["g"], "martin_moyce_1952")
                 pts.append((r.manifest["wall_seconds_step_loop"], s["rms_rel_error"], v["dp"]))
-                rows.append([meth, f"{v['dp']:g}", r.manifest["particles"]["fluid"],
+                rows.append([name, f"{v['dp']:g}", r.manifest["particles"]["fluid"],
                              f"{r.manifest['wall_seconds_step_loop']:.2f}", f"{100 * s['rms_rel_error']:.2f}",
                              f"{100 * s['max_abs_rel_error']:.2f}"])
                 sec.runs.append(run_summary(r))
-            ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label=meth.upper())
+            ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label=name)
             k = cheapest_within([p[0] for p in pts], [p[1] for p in pts], rel=0.05)
-            sec.notes.append(f"{meth.upper()}: the cheapest run within 5 % (relative) of its best front rms "
+            sec.notes.append(f"{name}: the cheapest run within 5 % (relative) of its best front rms "
                              f"error is dp {pts[k][2]:g} ({pts[k][0]:.2f} s, {100 * pts[k][1]:.2f} %).")
-        # acceptance: MPS time-to-solution no worse than SPH's at the same dp
-        wall = {(r.manifest["method"], r.manifest["parameters"]["dp"]): r.manifest["wall_seconds_step_loop"] for r in acc}
-        for (meth, dp), w in sorted(wall.items()):
-            if meth == "mps" and ("sph", dp) in wall:
-                sec.thresholds.append(Threshold(f"MPS / SPH wall seconds to T = 3, dp = {dp:g}", w / wall[("sph", dp)], 1.0))
+        # acceptance: each MPS scheme's time to solution no worse than SPH's (thesis scheme) at the same dp
+        wall = {(_model(r), r.manifest["parameters"]["dp"]): r.manifest["wall_seconds_step_loop"] for r in acc}
+        for ((meth, scheme), dp), w in sorted(wall.items()):
+            if meth == "mps" and (("sph", ""), dp) in wall:
+                name = "MPS" + (f" [{scheme}]" if scheme else "")
+                sec.thresholds.append(Threshold(f"{name} / SPH wall seconds to T = 3, dp = {dp:g}",
+                                                w / wall[(("sph", ""), dp)], 1.0))
         ax.set_xscale("log")
         ax.set_xlabel("wall seconds of the step loop")
         ax.set_ylabel("front rms error vs Martin & Moyce [%]")

@@ -145,6 +145,7 @@ studies:
       set: {t_end: 0.3, vtk: false, snapshot_dt: 0.1}
       dp: [0.0075, 0.005, 0.00375, 0.0025]
       methods: [sph, mps]
+      schemes: {mps: [standard, weakly_compressible]}
   runtime_error:
     # every study's grid: three halvings of dp, c0 for SPH at Mach 1/10 to 1/40 of the case's scale
     # beside the case's own setting (the thesis'), both SPH walls, SPH's schemes of pair terms (one

@@ -66,6 +66,7 @@ studies:
       set: {t_end: 0.3, vtk: false, snapshot_dt: 0.1}
       dp: [0.015, 0.0075]
       methods: [sph, mps]
+      schemes: {mps: [standard, weakly_compressible]}
   runtime_error:
     # the cheapest grid of every study: coarse, short, one thread a run (about 3 min of runs in all);
     # the points show the section works, not the front (the full configuration's grids do)

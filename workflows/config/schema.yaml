@@ -97,6 +97,10 @@ properties:
               set: {type: object}
               dp: {type: array, items: {type: number, exclusiveMinimum: 0}}
               methods: {type: array, items: {type: string, enum: [sph, mps]}}
+              schemes:
+                type: object
+                description: "per method, the scheme presets to run (methods/sph.py, methods/mps.py SCHEMES)"
+                additionalProperties: {type: array, minItems: 1, items: {type: string}}
       runtime_error:
         type: object
         required: [grids]

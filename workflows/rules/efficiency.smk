@@ -21,24 +21,37 @@ rule efficiency_bench:
         "--repeats {params.repeats} --json {output} > {log} 2>&1"
 
 
+# accuracy.schemes {method: [scheme, ...]}: one folder per scheme (METHOD-SCHEME), else METHOD
+EFF_MODEL = {
+    (f"{m}-{sc}" if sc else m): (m, sc)
+    for m in EFF.get("accuracy", {}).get("methods", ["sph"])
+    for sc in EFF.get("accuracy", {}).get("schemes", {}).get(m, [None])
+}
+
+
 rule efficiency_accuracy_run:
     output:
-        f"{R}/efficiency/accuracy/{{method}}/dp{{dp}}/manifest.json",
+        f"{R}/efficiency/accuracy/{{model}}/dp{{dp}}/manifest.json",
     log:
-        f"{R}/logs/efficiency/accuracy-{{method}}-{{dp}}.log",
+        f"{R}/logs/efficiency/accuracy-{{model}}-{{dp}}.log",
     threads: config.get("threads", 2)
     params:
-        sets=lambda w: set_args(EFF["accuracy"].get("set"), {"dp": w.dp, "threads": config.get("threads", 2)}),
+        method=lambda w: EFF_MODEL[w.model][0],
+        sets=lambda w: set_args(
+            EFF["accuracy"].get("set"),
+            {"scheme": EFF_MODEL[w.model][1]} if EFF_MODEL[w.model][1] else {},
+            {"dp": w.dp, "threads": config.get("threads", 2)},
+        ),
     conda:
         "../envs/pcbench.yaml"
     shell:
-        "pcbench run dambreak --quiet --overwrite --method {wildcards.method} {params.sets} "
+        "pcbench run dambreak --quiet --overwrite --method {params.method} {params.sets} "
         "--out $(dirname {output}) > {log} 2>&1"
 
 
 EFF_RUNS = [f"{R}/efficiency/bench.json"] + [
-    f"{R}/efficiency/accuracy/{m}/dp{dp}/manifest.json"
-    for m in EFF.get("accuracy", {}).get("methods", ["sph"])
+    f"{R}/efficiency/accuracy/{model}/dp{dp}/manifest.json"
+    for model in EFF_MODEL
     for dp in EFF.get("accuracy", {}).get("dp", [])
 ]
 REPORT_INPUTS.extend(EFF_RUNS)
