@@ -51,7 +51,8 @@ def test_collision_off_runs_no_collision_pass_and_on_counts_collisions(run):
 
 def test_collision_study_of_the_workflow_runs_the_five_thesis_table3_cases():
     """studies.COLLISION_CASES transcribes thesis Table 3; the workflow's full configuration must
-    run exactly those cases, and the quick one a subset of them with the same settings."""
+    run exactly those cases with SPH, and the quick one a subset of them with the same settings;
+    beside them both run MPS under its standard and its weakly-compressible scheme."""
     import yaml
     from pathlib import Path
 
@@ -60,8 +61,9 @@ def test_collision_study_of_the_workflow_runs_the_five_thesis_table3_cases():
     assert len(table3) == 5
     for name in ("config.yaml", "quick.yaml"):
         study = yaml.safe_load((config / name).read_text())["studies"]["collision_sensitivity"]
-        runs = {k: dict(v["set"]) for k, v in study["variants"].items()}
-        assert all(v["method"] == "sph" for v in study["variants"].values()), name
+        runs = {k: dict(v["set"]) for k, v in study["variants"].items() if v["method"] == "sph"}
+        mps = [dict(v["set"]) for v in study["variants"].values() if v["method"] == "mps"]
+        assert {m.get("scheme", "standard") for m in mps} == {"standard", "weakly_compressible"}, name
         if name == "config.yaml":
             assert runs == table3, (name, runs)
         else:
