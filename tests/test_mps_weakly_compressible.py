@@ -13,7 +13,9 @@ sensor): over tstar [3, 5] it reads 0.961 of the control volume's momentum balan
 Dam-break front against Martin & Moyce (rms over T in [1.5, 3]): 10.6 % at dp 0.0075, 12.1 % at
 0.00375 (the target, falling and under 5 %, is a strict xfail). Thesis sloshing tank at dp 0.02:
 impact period -0.22 % of the forcing. Faltinsen at dp 0.04: 23.6 % of the largest measured
-elevation (19.1 % at dp 0.02)."""
+elevation (19.1 % at dp 0.02). A short linear flume at dp 0.02: first-harmonic height -12.6 % of
+Biesel's, wavelength +3.8 % of Airy's, surface noise 0.051 dp (the target, 10 %, 3 % and 0.2 dp,
+is a strict xfail)."""
 import numpy as np
 import pytest
 
@@ -176,3 +178,52 @@ def test_weakly_compressible_mps_faltinsen_elevation_rms_within_1p2x_of_its_meas
     print(f"\nweakly-compressible MPS, Faltinsen dp 0.04: RMS {100 * e['rms_rel']:.1f} % of max |eta_exp| "
           f"over {e['points']} points to t = {e['t_end']:.1f} s")
     assert e["rms_rel"] <= 1.2 * FALTINSEN_MEASURED
+
+
+# ------------------------------------------------------------------ linear flume (Biesel, Airy)
+FLUME_DEPTH, FLUME_T, FLUME_H = 0.3, 1.5, 0.03
+FLUME_H1_TOL, FLUME_L_TOL, FLUME_NOISE_TOL = 0.10, 0.03, 0.2     # the issue's: H1, L, noise / dp
+FLUME_MEASURED = {"H1": -0.126, "L": 0.038, "noise": 0.051}
+
+
+@pytest.fixture(scope="module")
+def flume_wc(tmp_path_factory):
+    """A short linear flume at dp 0.02 (H = 1.5 dp): gauges at 2 h from the piston and a quarter
+    wavelength further, a damping zone of half a wavelength, two periods after the ramped train is
+    established at the second gauge. H1 the first gauge's first-harmonic height against Biesel, L
+    the two gauges' phase-lag wavelength against Airy, the noise the RMS about the mean and three
+    harmonics of the piston period, in dp."""
+    from pcbench.analysis import waves
+    from pcbench.analysis.sloshing import forced_response_noise
+    L = waves.wavelength(FLUME_T, FLUME_DEPTH)
+    x0, x1 = 2 * FLUME_DEPTH, 2 * FLUME_DEPTH + L / 4
+    front = lambda x: 3.0 * FLUME_T + x / waves.group_velocity(FLUME_T, FLUME_DEPTH)  # noqa: E731
+    t_end = front(x1) + 2 * FLUME_T
+    r = require_ok(run_case("wavemaker", tmp_path_factory.mktemp("flume-wc"), "mps", threads=2, scheme="weakly_compressible",
+                            depth=FLUME_DEPTH, dp=0.02, output_dt=0.01, ramp_periods=2.0, period=FLUME_T,
+                            wave_height=FLUME_H, end="damping", flume_length=x1 + 0.6, damping_length=L / 2,
+                            t_end=t_end, probes=f"G0:{x0},{FLUME_DEPTH}@eta;G1:{x1:.4f},{FLUME_DEPTH}@eta"))
+    ts = r.timeseries
+    h1 = waves.first_harmonic_height(ts["t"], ts["G0"], FLUME_T, t_start=front(x0), t_end=t_end)
+    Lm = waves.phase_lag_wavelength(ts["t"], ts["G0"], ts["G1"], x1 - x0, FLUME_T, L_guess=L, t_start=front(x1), t_end=t_end)
+    noise = forced_response_noise(ts["t"], ts["G0"], FLUME_T, t_start=front(x0))["residual_rms"] / 0.02
+    out = {"H1": h1 / FLUME_H - 1, "L": Lm / L - 1, "noise": noise}
+    print(f"\nweakly-compressible MPS, linear flume dp 0.02: H1 {out['H1']:+.1%} of Biesel, L {out['L']:+.1%} of Airy, "
+          f"noise {noise:.3f} dp")
+    return out
+
+
+@pytest.mark.acceptance
+@pytest.mark.xfail(strict=True, reason="measured H1 -12.6 % of Biesel and L +3.8 % of Airy (noise 0.051 dp): the "
+                   "wave loses height as it travels (on the 3 m flume at 1.2 m: H -8.2 %, L +10.3 %)")
+def test_weakly_compressible_mps_linear_flume_height_within_10pct_wavelength_within_3pct_noise_below_0p2dp(flume_wc):
+    assert abs(flume_wc["H1"]) <= FLUME_H1_TOL
+    assert abs(flume_wc["L"]) <= FLUME_L_TOL
+    assert flume_wc["noise"] < FLUME_NOISE_TOL
+
+
+@pytest.mark.acceptance
+def test_weakly_compressible_mps_linear_flume_within_1p5x_of_its_measured_errors_and_noise_below_0p2dp(flume_wc):
+    assert flume_wc["noise"] < FLUME_NOISE_TOL
+    assert abs(flume_wc["H1"]) <= 1.5 * abs(FLUME_MEASURED["H1"])
+    assert abs(flume_wc["L"]) <= 1.5 * abs(FLUME_MEASURED["L"])
