@@ -182,6 +182,11 @@ def _model(r) -> tuple[str, str]:
     return r.manifest["method"], "" if scheme in ("thesis", "standard") else scheme
 
 
+def _model_name(model: tuple[str, str]) -> str:
+    """'MPS' or 'MPS [weakly_compressible]': the method and, beside the thesis', its scheme."""
+    return model[0].upper() + (f" [{model[1]}]" if model[1] else "")
+
+
 @register_study
 def viscosity_sweep(results: Path, report: Path) -> Section | None:
     runs = _runs_under(results / "viscosity_sweep")
@@ -194,7 +199,7 @@ def viscosity_sweep(results: Path, report: Path) -> Section | None:
     fig, axes = plt.subplots(1, len(models), figsize=(5.5 * len(models), 4), squeeze=False)
     rows = []
     for k, (meth, scheme) in enumerate(models):
-        name = meth.upper() + (f" [{scheme}]" if scheme else "")
+        name = _model_name((meth, scheme))
         ax = axes[0][k]
         sec.provenance = _plot_experiments(ax)
         mr = sorted([r for r in runs if _model(r) == (meth, scheme)],
@@ -268,7 +273,7 @@ def efficiency(results: Path, report: Path) -> Section | None:
         fig, ax = plt.subplots(figsize=(5.5, 3.8))
         rows = []
         for model in sorted({_model(r) for r in acc}):
-            name = model[0].upper() + (f" [{model[1]}]" if model[1] else "")
+            name = _model_name(model)
             pts = []
             for r in sorted([r for r in acc if _model(r) == model],
                             key=lambda r: r.manifest["particles"]["fluid"]):
@@ -285,10 +290,9 @@ def efficiency(results: Path, report: Path) -> Section | None:
                              f"error is dp {pts[k][2]:g} ({pts[k][0]:.2f} s, {100 * pts[k][1]:.2f} %).")
         # acceptance: each MPS scheme's time to solution no worse than SPH's (thesis scheme) at the same dp
         wall = {(_model(r), r.manifest["parameters"]["dp"]): r.manifest["wall_seconds_step_loop"] for r in acc}
-        for ((meth, scheme), dp), w in sorted(wall.items()):
-            if meth == "mps" and (("sph", ""), dp) in wall:
-                name = "MPS" + (f" [{scheme}]" if scheme else "")
-                sec.thresholds.append(Threshold(f"{name} / SPH wall seconds to T = 3, dp = {dp:g}",
+        for (model, dp), w in sorted(wall.items()):
+            if model[0] == "mps" and (("sph", ""), dp) in wall:
+                sec.thresholds.append(Threshold(f"{_model_name(model)} / SPH wall seconds to T = 3, dp = {dp:g}",
                                                 w / wall[(("sph", ""), dp)], 1.0))
         ax.set_xscale("log")
         ax.set_xlabel("wall seconds of the step loop")
@@ -489,7 +493,7 @@ def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> Non
         if r.timeseries["t"].iloc[-1] < 5.0 * T:
             continue
         m = runup_summary(r.timeseries, v, 3.0 * T, 5.0 * T)
-        by_dp.setdefault(v["dp"], {})[_label(r)] = m["wall_load"]
+        by_dp.setdefault(v["dp"], []).append((r, m["wall_load"]))
         pair = f"{m['wall_force_sensor']:.0f}" if np.isfinite(m["wall_force_sensor"]) else "-"
         rows.append([_label(r), f"{v['dp']:g}", f"{m['wall_force_pressure']:.0f}", pair, f"{m['wall_force_collision']:.0f}",
                      f"{m['wall_load']:.0f}", f"{m['balance']:.0f}", f"{m['ratio_load']:.3f}",
@@ -524,12 +528,14 @@ def _buchner_wall_load(runs, sec: Section, report: Path, mean_exp: float) -> Non
         "energy released)",
         ["run", "dp", "pressure", "force sensor", "collision", "load", "balance", "ratio", "depth / Ritter (m)",
          "velocity / Ritter (m/s)", "run-up (m)", "energy lost (%)"], rows))
-    # each MPS scheme's load against the thesis' SPH-Adami (no scheme tag) at the same dp
-    for dp, forces in sorted(by_dp.items()):
-        sph = next((f for k, f in forces.items() if k.startswith("SPH-ADAMI") and "[" not in k), None)
-        for name, load in forces.items():
-            if sph and name.startswith("MPS") and " cfl " not in name:
-                sec.thresholds.append(Threshold(f"dp {dp:g}: |{name} wall load / SPH-Adami wall load - 1|",
+    # each MPS scheme's load (at the default Courant number) against the thesis' SPH-Adami at the same dp
+    cfl_default = MPS_PARAMS["cfl"].default
+    for dp, loads in sorted(by_dp.items()):
+        sph = next((f for r, f in loads if _model(r) == ("sph", "") and r.manifest["parameters"].get("wall") == "adami"),
+                   None)
+        for r, load in loads:
+            if sph and _model(r)[0] == "mps" and r.manifest["parameters"].get("cfl", cfl_default) == cfl_default:
+                sec.thresholds.append(Threshold(f"dp {dp:g}: |{_model_name(_model(r))} wall load / SPH-Adami wall load - 1|",
                                                 abs(load / sph - 1.0), 0.10))
 
 

@@ -10,6 +10,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from ..analysis import waves
+from ..analysis.sloshing import forced_response_noise
 from ..cases.wavemaker import WavemakerCiemito
 from ..reference import load_reference
 from .model import Section, Table, Threshold
@@ -68,17 +69,14 @@ def _wavelength(r, g1, g2) -> float | None:
         return None
 
 
+def _harmonic_residual(t, eta, period, t_start):
+    return forced_response_noise(t, eta, period, t_start=t_start)["residual_rms"]
+
+
 def _surface_noise(r, g) -> float | None:
     """RMS of a gauge's elevation about its mean and first three harmonics of the piston period,
-    after the train is established (the free surface's noise, m); None without a window."""
-    from ..analysis.sloshing import forced_response_noise
-
-    v, ts = r.manifest["parameters"], r.timeseries
-    try:
-        return forced_response_noise(ts.t.to_numpy(), ts[g["name"]].to_numpy(), v["period"],
-                                     t_start=_arrival(v, g["x"]))["residual_rms"]
-    except ValueError:
-        return None
+    over the same window as _stats (the free surface's noise, m)."""
+    return _after_arrival(r, g, _harmonic_residual, r.manifest["parameters"]["period"])
 
 
 def _name(r) -> str:

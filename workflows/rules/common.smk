@@ -49,11 +49,11 @@ def variant_outputs(key, st):
 
 
 
-def scheme_folders(st, methods):
-    """(folder, method, scheme or None) of each method of a per-method study: one folder per entry
-    of the method's optional `schemes` list (METHOD-SCHEME), else one (METHOD)."""
+def scheme_folders(methods, schemes):
+    """(folder, method, scheme or None) of each method: one folder per entry of the method's
+    optional list in `schemes` ({method: [scheme, ...]}), named METHOD-SCHEME, else one (METHOD)."""
     out = []
     for m in methods:
-        schemes = st.get(m, {}).get("schemes")
-        out += [(m, m, None)] if not schemes else [(f"{m}-{s}", m, s) for s in schemes]
+        listed = (schemes or {}).get(m)
+        out += [(m, m, None)] if not listed else [(f"{m}-{s}", m, s) for s in listed]
     return out

@@ -23,9 +23,9 @@ rule efficiency_bench:
 
 # accuracy.schemes {method: [scheme, ...]}: one folder per scheme (METHOD-SCHEME), else METHOD
 EFF_MODEL = {
-    (f"{m}-{sc}" if sc else m): (m, sc)
-    for m in EFF.get("accuracy", {}).get("methods", ["sph"])
-    for sc in EFF.get("accuracy", {}).get("schemes", {}).get(m, [None])
+    f: (m, sc)
+    for f, m, sc in scheme_folders(EFF.get("accuracy", {}).get("methods", ["sph"]),
+                                   EFF.get("accuracy", {}).get("schemes"))
 }
 
 

@@ -4,7 +4,8 @@ VS = study("viscosity_sweep")
 VS_PARAM = {"sph": "alpha", "mps": "nu"}
 
 
-VS_MODEL = {f: (m, s) for f, m, s in scheme_folders(VS, VS_PARAM)}
+VS_FOLDERS = scheme_folders(VS_PARAM, {m: VS.get(m, {}).get("schemes") for m in VS_PARAM})
+VS_MODEL = {f: (m, s) for f, m, s in VS_FOLDERS}
 
 
 rule viscosity_sweep_run:
@@ -29,7 +30,7 @@ rule viscosity_sweep_run:
 
 VS_RUNS = [
     f"{R}/viscosity_sweep/{folder}/{v}/manifest.json"
-    for folder, m, _ in scheme_folders(VS, VS_PARAM)
+    for folder, m, _ in VS_FOLDERS
     for v in VS.get(m, {}).get(VS_PARAM[m], [])
 ]
 REPORT_INPUTS.extend(VS_RUNS)
