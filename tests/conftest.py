@@ -1,11 +1,14 @@
 """The suite's shared set-ups: one run factory, the coarse still tank and the Buchner run-up.
 
-`run_case` is the one way the tests start a run: no VTU output, SPH on two threads and MPS on one
-unless a test asks otherwise, and a snapshot at t = 0 and at t_end only unless the test reads
-more. SPH's particles do not depend on the thread count (measured: every timeseries column of a
-dam break, Buchner run-up, sloshing tank and standing wave identical on one and two threads but
-the energy budget and the collision impulse, which are sums in thread order and differ by 1e-12
-J/m and 1e-14 N s/m); MPS's pressure solve sums in thread order, so its runs would move. `require_ok` stops a test
+`run_case` is the one way the tests start a run: no VTU output, two threads unless a test asks
+otherwise, and a snapshot at t = 0 and at t_end only unless the test reads more. SPH's particles
+do not depend on the thread count (measured: every timeseries column of a dam break, Buchner
+run-up, sloshing tank and standing wave identical on one and two threads but the energy budget
+and the collision impulse, which are sums in thread order and differ by 1e-12 J/m and 1e-14 N
+s/m). The standard MPS's pressure solve sums in thread order: its runs on two threads differ
+from those on one by round-off (and chaotic flows then diverge), but two runs on two threads are
+identical (measured on a dam break: every column but the collision impulse, 2e-15 N s/m). The
+suite's measured values are those of two threads, where the standard MPS steps 1.75x faster. `require_ok` stops a test
 whose run did not complete with `pytest.fail`, not an AssertionError, so that a strict xfail
 (which names `raises=AssertionError`) cannot count a crashed or unstable run as its expected miss.
 """
@@ -51,7 +54,7 @@ def run_case(case: str, out, method: str = "sph", *, threads: int | None = None,
              snapshot_dt: float | None = None, **params) -> pcbench.RunResult:
     """pcbench.run with the suite's defaults (see the module docstring)."""
     if threads is None:
-        threads = 2 if method == "sph" else 1
+        threads = 2
     if snapshot_dt is None and "t_end" in params:
         snapshot_dt = params["t_end"]
     if snapshot_dt is not None:

@@ -32,14 +32,14 @@ WRONG_RUNS = {
                         "max_density_deviation": 0.5, "parts_out_max": 0.005}, "impact_time_error", {"g": 2 * G}),
     "sloshing": ("mps", {"dp": 0.02, "t_end": 5.5}, "impact_period_error", {"period": 1.6}),
     "sloshing_faltinsen": ("mps", {"dp": 0.04, "t_end": 3.0}, "elevation_rms_error", {"g": 2 * G}),
-    "sloshing_spheric10": ("sph", {"dp": 0.012, "t_end": 2.8}, "impact_time_shift_s", {"g": 2 * G}),
+    "sloshing_spheric10": ("sph", {"dp": 0.018, "t_end": 2.8}, "impact_time_shift_s", {"g": 2 * G}),
     "standing_wave": ("sph", {"dp": 0.02, "t_end": 5.0}, "period_error", {"g": 2 * G}),
     "wavemaker": ("sph", {"dp": 0.04, "depth": 0.4, "flume_length": 3.0, "period": 1.2, "wave_height": 0.04,
                           "ramp_periods": 1.0, "end": "damping", "damping_length": 1.2, "t_end": 7.5,
                           "probes": "G:1.0,0.4@eta",
                           "c0_factor": 10.0, "alpha": 0.01},
                   "wave_height_error", {"g": 2 * G}),
-    "wavemaker_ciemito": ("sph", {"dp": 0.03, "t_end": 6.5, "threads": 2}, "gauge_rms_error", {"g": 2 * G}),
+    "wavemaker_ciemito": ("sph", {"dp": 0.045, "t_end": 6.5}, "gauge_rms_error", {"g": 2 * G}),
     "dambreak_pressure": ("sph", {"dp": 0.02, "t_end": 0.3}, "front_rms_error", {"g": 2 * G}),
 }
 

@@ -40,7 +40,7 @@ def test_free_patch_conserves_momentum(integrator, options):
 # ---- closed tank, no forcing: mechanical energy never rises -------------------------------------
 # The dam break run to t = 3 s (dp 0.02, no water leaves the tank): E = KE + PE may only fall (the
 # scheme's and the viscosity's dissipation). The largest rise of E above its running minimum, as a
-# share of the potential energy released by t_end, measured at this commit (1 thread):
+# share of the potential energy released by t_end, measured at this commit (1 and 2 threads alike):
 # SPH-DBC 0.072 %, MPS 0.037 %, MPS without fluid collisions under dynamic stabilisation 0.096 %,
 # weakly-compressible MPS 0.20 % (its E includes the elastic energy sum m c0^2 (rho/rho0 - 1)^2 / 2;
 # with its free-surface density floored at rho0 but not capped at rho0 (1 + g re_n / c0^2) it read

@@ -15,7 +15,7 @@ WEIGHTS = ("sextic", "koshizuka", "gaussian")
 OPERATOR_TOL = 0.02        # relative error of eq 8 / eq 10 on exact fields, interior particles
 HYDROSTATIC_TOL = 0.05     # |p - rho g h| / rho g h after settling; measured 3.75 % (fluid), 4.27 % (wall)
 FRONT_TOL = 0.15           # |Z_sim - Z_exp| / Z_exp, Martin & Moyce points with T in [1.5, 3]; measured 12.1 %
-THREADS = 1                # the test machine is shared: no OpenMP oversubscription
+THREADS = 2                # the suite's thread count (conftest.run_case)
 
 
 @pytest.mark.parametrize("weight", WEIGHTS)

@@ -3,14 +3,15 @@
 Khayyer & Gotoh 2013) in place of the fluid-fluid collision model (eq 35) in still water and on
 the Buchner run-up. Thresholds are explicit constants with the values measured at this commit.
 
-Measured (one thread; the MPS runs are chaotic to round-off, so the numbers hold for this build):
+Measured (one and two threads read the same here; the MPS runs are chaotic to round-off, so the
+numbers hold for this build):
 - still tank 0.5 x 0.25 m, dp 0.025, 20 s, fluid_collisions off, ds_distance 0.95, relaxation 0.03:
   completes with no wall crossing; kinetic energy over the last 5 s 5.68e-5 M g h, wall pressure
   -1.15 % of rho g h (the standard scheme with its collision model: 1.05e-4 and -2.20 %). With
   ds_distance 0.95 at relaxation 0.01: 2.07e-4, -2.18 %; with the higher-order source and ECS
   added: 2.42e-4, -1.61 %. Without the collision model and without stabilisation the same tank
   goes unstable at t = 0.85 s.
-- every case, coarse and short (EVERY_CASE below), one thread: with the fluid-fluid collision
+- every case, coarse and short (EVERY_CASE below): with the fluid-fluid collision
   model off and dynamic stabilisation in its place each completes with no particle through a
   wall; with the collision model off and nothing in its place each goes unstable (a particle
   leaves the domain) between t = 0.30 s (dam-break impact, Buchner) and 1.50 s (still tank); the

@@ -117,13 +117,13 @@ def test_dominant_period_of_a_noisy_periodic_trace_within_0p5pct():
 
 
 # ---------------------------------------------------------------- the thesis tank
-# SPH on 2 threads (its results do not depend on the thread count: the final snapshot of a 0.3 s
-# run is identical on 1 and 2 threads for this tank, Faltinsen's and SPHERIC 10's); MPS on 1, as
-# its pressure solve's parallel sums round differently
+# 2 threads (SPH's results do not depend on the thread count: the final snapshot of a 0.3 s run
+# is identical on 1 and 2 threads for this tank, Faltinsen's and SPHERIC 10's; MPS's pressure
+# solve's parallel sums round differently on 1 and 2, so its numbers are those of 2)
 THESIS = dict(dp=0.015, t_end=12.0, output_dt=0.004, snapshot_dt=4.0)
 MODELS = {"sph-adami": ("sph", {"wall": "adami", "threads": 2}),
           "sph-dbc": ("sph", {"wall": "dbc", "collision_a": 0.0, "threads": 2}),
-          "mps": ("mps", {"threads": 1})}
+          "mps": ("mps", {"threads": 2})}
 
 
 @pytest.fixture(scope="module")

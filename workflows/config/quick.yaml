@@ -81,7 +81,8 @@ studies:
                 grid: {c0_factor: [20], mps.scheme: [standard, weakly_compressible]}}
       sloshing: {case: sloshing, methods: [sph, mps], dp: [0.02], set: {t_end: 6.0}, grid: {c0_factor: [20]}}
       faltinsen: {case: sloshing_faltinsen, methods: [sph, mps], dp: [0.04], set: {t_end: 6.0}}
-      spheric10: {case: sloshing_spheric10, methods: [sph, mps], dp: [0.024], grid: {c0_factor: [20]}}
+      spheric10: {case: sloshing_spheric10, methods: [sph, mps], dp: [0.024], set: {t_end: 3.0},
+                  grid: {c0_factor: [20]}}   # the first impact (2.37 s) only
       standing_wave: {case: standing_wave, methods: [sph, mps], dp: [0.04],
                       grid: {scheme: [thesis, low_dissipation]}}
       flume: {case: wavemaker, methods: [sph], dp: [0.04],
