@@ -1,23 +1,33 @@
 """The suite's shared set-ups: one run factory, the coarse still tank and the Buchner run-up.
 
 `run_case` is the one way the tests start a run: no VTU output, two threads unless a test asks
-otherwise, and a snapshot at t = 0 and at t_end only unless the test reads more. SPH's particles
+otherwise (under pytest-xdist every run gets the worker's share of the cores, one thread on a
+two-core machine with two workers), and a snapshot at t = 0 and at t_end only unless the test
+reads more. SPH's particles
 do not depend on the thread count (measured: every timeseries column of a dam break, Buchner
 run-up, sloshing tank and standing wave identical on one and two threads but the energy budget
 and the collision impulse, which are sums in thread order and differ by 1e-12 J/m and 1e-14 N
 s/m). The standard MPS's pressure solve sums in thread order: its runs on two threads differ
 from those on one by round-off (and chaotic flows then diverge), but two runs on two threads are
 identical (measured on a dam break: every column but the collision impulse, 2e-15 N s/m). The
-suite's measured values are those of two threads, where the standard MPS steps 1.75x faster. `require_ok` stops a test
+suite's measured MPS values read the same on one and two threads. `require_ok` stops a test
 whose run did not complete with `pytest.fail`, not an AssertionError, so that a strict xfail
 (which names `raises=AssertionError`) cannot count a crashed or unstable run as its expected miss.
 """
 from __future__ import annotations
 
 import itertools
+import os
 import shutil
 import subprocess
 from pathlib import Path
+
+# Under pytest-xdist (pyproject's addopts: one worker per core) each worker's runs share the cores
+# among the workers: OMP_THREAD_LIMIT caps every run's threads, those of the subprocesses too
+# (pcbench, snakemake jobs), before the compiled core (and its OpenMP runtime) is first loaded.
+if os.environ.get("PYTEST_XDIST_WORKER_COUNT"):
+    os.environ.setdefault("OMP_THREAD_LIMIT", str(max(1, (os.cpu_count() or 1)
+                                                       // int(os.environ["PYTEST_XDIST_WORKER_COUNT"]))))
 
 import numpy as np
 import pytest
@@ -160,3 +170,18 @@ def headless_chromium(url: str, profile) -> "subprocess.CompletedProcess | None"
                            f"--user-data-dir={profile}", "--enable-logging=stderr", "--v=0",
                            "--virtual-time-budget=5000", "--dump-dom", url],
                           capture_output=True, text=True, timeout=120)
+
+
+def pytest_configure(config):
+    """`pytest -s` (print the tests' measured numbers) runs in this one process: pytest-xdist's
+    workers would swallow the output."""
+    if config.getoption("capture") == "no" and config.pluginmanager.hasplugin("xdist"):
+        config.option.numprocesses, config.option.dist = 0, "no"
+
+
+def pytest_collection_modifyitems(config, items):
+    """Under pytest-xdist's loadgroup scheduling, keep each test file on one worker (its module
+    fixtures run once), and the files that read the quick workflow together (it runs once)."""
+    quick = {item.path for item in items if "quick_workflow" in item.fixturenames}
+    for item in items:
+        item.add_marker(pytest.mark.xdist_group("quick_workflow" if item.path in quick else item.path.stem))

@@ -61,7 +61,8 @@ void register_core(py::module_& m) {
 #endif
   m.attr("KIND_OUT") = 3;  // kind of a removed particle in Solver.state() (store kinds: 0 fluid, 1 wall, 2 dummy)
   m.def("set_num_threads", [](int n) { omp_set_num_threads(n); }, "Set the OpenMP thread count.");
-  m.def("get_max_threads", []() { return omp_get_max_threads(); });
+  // the threads a parallel region gets: the thread count, capped by OMP_THREAD_LIMIT where set
+  m.def("get_max_threads", []() { return std::min(omp_get_max_threads(), omp_get_thread_limit()); });
 
   py::class_<Box>(m, "Box")
       .def(py::init([](double xmin, double xmax, double ymin, double ymax) { return Box{xmin, xmax, ymin, ymax}; }),
