@@ -3,11 +3,10 @@
 `run_case` is the one way the tests start a run: no VTU output, two threads unless a test asks
 otherwise (under pytest-xdist every run gets the worker's share of the cores, one thread on a
 two-core machine with two workers), and a snapshot at t = 0 and at t_end only unless the test
-reads more. SPH's particles
-do not depend on the thread count (measured: every timeseries column of a dam break, Buchner
-run-up, sloshing tank and standing wave identical on one and two threads but the energy budget
-and the collision impulse, which are sums in thread order and differ by 1e-12 J/m and 1e-14 N
-s/m). The standard MPS's pressure solve sums in thread order: its runs on two threads differ
+reads more. SPH's particles do not depend on the thread count (measured: every timeseries
+column of a dam break, Buchner run-up, sloshing tank and standing wave identical on one and two
+threads but the energy budget and the collision impulse, which are sums in thread order and
+differ by 1e-12 J/m and 1e-14 N s/m). The standard MPS's pressure solve sums in thread order: its runs on two threads differ
 from those on one by round-off (and chaotic flows then diverge), but two runs on two threads are
 identical (measured on a dam break: every column but the collision impulse, 2e-15 N s/m). The
 suite's measured MPS values read the same on one and two threads. `require_ok` stops a test

@@ -117,13 +117,14 @@ def test_dominant_period_of_a_noisy_periodic_trace_within_0p5pct():
 
 
 # ---------------------------------------------------------------- the thesis tank
-# 2 threads (SPH's results do not depend on the thread count: the final snapshot of a 0.3 s run
-# is identical on 1 and 2 threads for this tank, Faltinsen's and SPHERIC 10's; MPS's pressure
-# solve's parallel sums round differently on 1 and 2, so its numbers are those of 2)
+# the suite's thread count, conftest.run_case (SPH's results do not depend on the thread count:
+# the final snapshot of a 0.3 s run is identical on 1 and 2 threads for this tank, Faltinsen's and
+# SPHERIC 10's; MPS's pressure solve rounds differently on 1 and 2, and its numbers here read the
+# same on both)
 THESIS = dict(dp=0.015, t_end=12.0, output_dt=0.004, snapshot_dt=4.0)
 MODELS = {"sph-adami": ("sph", {"wall": "adami", "threads": 2}),
           "sph-dbc": ("sph", {"wall": "dbc", "collision_a": 0.0, "threads": 2}),
-          "mps": ("mps", {"threads": 2})}
+          "mps": ("mps", {})}
 
 
 @pytest.fixture(scope="module")

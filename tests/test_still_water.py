@@ -1,6 +1,7 @@
 """Long still water: the hydrostatic tank held for 20 s (SPH with DBC and Adami walls, MPS) on a
-coarse tank (0.5 m wide, water 0.25 m, dp 0.025: 200 fluid particles; SPH about 6-7 s a run). Water at rest must stay at rest: kinetic energy bounded (the max over the last 5 s below
-2x the max over 5-10 s, and below 1e-5 M g h, i.e. v_rms below ~0.5 % of sqrt(g h)), no particle
+coarse tank (0.5 m wide, water 0.25 m, dp 0.025: 200 fluid particles; SPH about 6-7 s a run).
+Water at rest must stay at rest: kinetic energy bounded (the max over the last 5 s below 2x the
+max over 5-10 s, and below 1e-5 M g h, i.e. v_rms below ~0.5 % of sqrt(g h)), no particle
 through a wall, and the wall load at mid-bottom within 1 % of rho g h over the last 5 s. The load
 is what the method puts on the wall: for SPH the force sensor (probe F:0.25,0@force, the fluid's
 pair forces on every wall layer under 2 dp of floor, per unit length); for MPS, whose pressure

@@ -1,7 +1,7 @@
 """Adami wall, collision model, wall pressure probes and wall diagnostics.
 
 Acceptance runs are coarse versions of the thesis studies (chapter 4) with explicit thresholds;
-they run on two threads (conftest.run_case).
+they run on the suite's thread count (conftest.run_case).
 """
 from __future__ import annotations
 
@@ -259,7 +259,7 @@ def buchner_mps(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def buchner_mps_coarse(tmp_path_factory):
-    """MPS (defaults) on Buchner at dp = 0.02 to tstar 5.2 (2 threads, about 10 s). Its wall
+    """MPS (defaults) on Buchner at dp = 0.02 to tstar 5.2 (about 10 s on 2 threads). Its wall
     pressure is the noisiest of the resolutions (the wall-load integral's standard deviation over
     the window is 0.71 of its mean), so it shows any bias of the time mean: with the pressure stored
     clipped at 0, as the velocity correction uses it, the same run read 1.14 of its balance. It

@@ -3,8 +3,8 @@ transfer function, thesis eq 61; Airy dispersion), absorption by the far end (Go
 and the CIEMito experiment. Coarse, shallow set-ups (h = 0.3 m, dp = 0.02 m, c0 = 17 m/s ~ 10
 sqrt(g h), the case's SPH kernel h = 2 dp with 4 wall layers), SPH on two threads (its flume is
 bit-identical on one and two: same positions, velocities, pressures and gauge record), MPS on two
-as well (its pressure solve's sums depend on the thread count: its numbers are those of two; the
-piston test reads the same on one); each test prints its measured numbers and the run's wall time.
+as well (its pressure solve's sums depend on the thread count; its numbers read the same on one
+and two); each test prints its measured numbers and the run's wall time.
 
 Measured (this commit, SPH-Adami): linear flume T 1.5 s, H 0.03 m: H +3.4 % of Biesel, T -0.05 %,
 L +0.9 % of Airy, 5.9 % of the height lost over three wavelengths. With the thesis' h = sqrt(2) dp
@@ -46,7 +46,7 @@ FLUME = dict(depth=DEPTH, dp=0.02, c0=17.0, alpha=0.01, threads=2, output_dt=0.0
 def _run(tmp_path, name, case="wavemaker", method="sph", **kw):
     params = {**FLUME, **kw} if case == "wavemaker" else kw
     if method == "mps":
-        params = {k: v for k, v in params.items() if k not in ("c0", "alpha")} | {"threads": 2}
+        params = {k: v for k, v in params.items() if k not in ("c0", "alpha")}
     r = run_case(case, tmp_path / name, method, **params)
     m = r.manifest
     print(f"\n[{name}] {method}: {m['particles']['fluid']} fluid / {m['particles']['total']} particles, "
